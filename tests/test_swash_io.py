@@ -95,7 +95,7 @@ def test_export_swash_writes_a_command_file_our_reader_understands(tmp_path):
                    {"name": "b", "kind": "elevation", "x": 30.0}]})
     path = export_swash(case, tmp_path)
     text = path.read_text()
-    assert "BOUNDCOND SIDE WEST BTYPE WEAK CON REGULAR 0.1 2" in text
+    assert "BOUNDCOND SIDE WEST BTYPE WEAK SMOOTHING 4 SEC ADDBOUNDWAVE CON REGULAR 0.1 2" in text
     assert "SPONGELAYER EAST 5" in text and "FRICTION MANNING 0.012" in text
     assert "COMPUTE 000000.000" in text and text.rstrip().endswith("STOP")
     assert seconds_to_hhmmss(75.5) == "000115.500"
@@ -106,3 +106,17 @@ def test_export_swash_writes_a_command_file_our_reader_understands(tmp_path):
     assert len(bottom) == 1401
     assert bottom[0] == pytest.approx(0.66, abs=1e-3) and bottom[-1] == pytest.approx(0.36,
                                                                                        abs=1e-3)
+
+
+def test_export_swash_writes_a_spectral_boundary(tmp_path):
+    from hybridflume.case.schema import validate_case
+    from hybridflume.io.swash import export_swash
+
+    case = validate_case({
+        "solver": "wave_model", "numerics": {"tmax": 600.0},
+        "domain": {"bathymetry": [[0, -0.66], [35, -0.66]], "x_max": 35.0},
+        "wave_model": {"dx": 0.025, "incident": {"type": "spectrum", "hm0": 0.1, "tp": 2.0,
+                                                 "gamma": 1.0, "order": 1, "ramp_time": 5.0}}})
+    lines = export_swash(case, tmp_path).read_text().splitlines()
+    assert "BOUND SHAPESPEC JONSWAP 1 SIG PEAK" in lines
+    assert "BOUNDCOND SIDE WEST BTYPE WEAK SMOOTHING 5 SEC CON SPECTRUM 0.1 2 CYCLE 600 SEC" in lines

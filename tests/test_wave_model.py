@@ -136,6 +136,45 @@ def test_jonswap_sea_reaches_the_gauge_with_its_hm0_and_tm10():
     assert measured.tm_10 == pytest.approx(target.tm_10, rel=0.03)
 
 
+def test_second_order_spectral_boundary_carries_the_bound_long_wave():
+    # JONSWAP Hm0 = 0.08 m, Tp = 2.5 s on d = 0.4 m (kd about 0.6, a strong bound wave); the
+    # elevation below fp/2 at two gauges against Hasselmann's bound wave of the same components.
+    # The channel is long enough (80 m, 40 m sponge) that no reflected long wave is back
+    # within the window. Measured: order 2 correlation 0.99-1.00, std 4.0-4.2 mm against
+    # 4.7 mm; order 1 (free long waves of the first-order boundary) correlation -0.1-0.3.
+    from scipy.signal import butter, sosfiltfilt
+
+    from hybridflume.waves.bound import bound_long_wave
+    from hybridflume.waves.spectra import Spectrum, discretise
+    from hybridflume.waves2dv import SpectralIncident
+
+    d, layers, tp, tmax, gauges = 0.4, 2, 2.5, 160.0, [5.0, 15.0]
+    comps = discretise(Spectrum(0.08, tp), 100, "uneven", seed=3)
+    low_pass = butter(4, 0.5 / tp / 10.0, output="sos")   # f < fp / 2 at 20 Hz sampling
+    misfit = {}
+    for order in (1, 2):
+        incident = SpectralIncident(comps, d, layers, ramp_time=5.0, order=order,
+                                    min_difference_frequency=1 / tmax)
+        flume = NonHydrostaticFlume(np.full(1600, d), 0.05, layers, incident,
+                                    sponge_width=40.0)
+        ds = flume.run(tmax, gauges, 0.05)
+        t = ds["time"].values
+        window = (t > 30.0) & (t < 150.0)
+        for n, x in enumerate(gauges):
+            low = sosfiltfilt(low_pass, ds["eta"].values[:, n])[window]
+            bound = sosfiltfilt(low_pass, bound_long_wave(comps, d, t, x, min_frequency=1 / tmax))
+            low, bound = low - low.mean(), bound[window] - bound[window].mean()
+            r = np.corrcoef(low, bound)[0, 1]
+            misfit[order, x] = np.std(low - bound)
+            if order == 2:
+                assert r > 0.98
+                assert np.std(low) == pytest.approx(np.std(bound), rel=0.2)
+            else:
+                assert r < 0.5
+    for x in gauges:
+        assert misfit[2, x] < 0.3 * misfit[1, x]
+
+
 def test_manning_friction_decays_a_uniform_current():
     # Far from the walls a uniform current u0 over depth h only feels the bed:
     # du/dt = -g n^2 |u| u / h^(4/3), so u(t) = u0 / (1 + g n^2 u0 t / h^(4/3)).

@@ -324,10 +324,25 @@ def seconds_to_hhmmss(seconds: float) -> str:
     return f"{int(hours):02d}{int(minutes):02d}{secs:06.3f}"
 
 
+def incident_commands(incident, duration: float) -> list[str]:
+    """SWASH commands of the generating boundary (manual section 4.5, BOUNDCOND; in 1-D no
+    direction and no spreading are given). A spectrum is JONSWAP with the case's gamma
+    (1 is Pierson-Moskowitz) and SWASH draws its own phases over a cycle of the run's duration:
+    the same sea state, not the same time series. Order 2 adds SWASH's second-order bound waves
+    (ADDBOUNDWAVE), as this model's boundary adds Stokes' second harmonic to a regular wave and
+    the bound long wave to a spectrum."""
+    head = f"BOUNDCOND SIDE WEST BTYPE WEAK SMOOTHING {incident.ramp:g} SEC" \
+        + (" ADDBOUNDWAVE" if incident.order == 2 else "")
+    if incident.type == "regular":
+        return [f"{head} CON REGULAR {incident.height:g} {incident.period:g}"]
+    return [f"BOUND SHAPESPEC JONSWAP {incident.gamma:g} SIG PEAK",
+            f"{head} CON SPECTRUM {incident.hm0:g} {incident.tp:g} CYCLE {duration:g} SEC"]
+
+
 def export_swash(case, out_dir: str | Path) -> Path:
     """Write a SWASH command file (INPUT) and bottom file for a case's wave-model set-up.
 
-    Same grid, layers, bed (bathymetry raised by the structures), regular incident waves,
+    Same grid, layers, bed (bathymetry raised by the structures), incident waves,
     sponge, friction and gauges; SWASH's command names as in the manual (and as the SWASH 7.01
     and 11.01 runs in the validation data use them).
     """
@@ -337,10 +352,6 @@ def export_swash(case, out_dir: str | Path) -> Path:
     s = case.wave_model
     if s is None:
         raise ValueError("export-swash needs a [wave_model] section (dx, layers, incident)")
-    if s.incident is not None and s.incident.type != "regular":
-        raise ValueError("export-swash writes regular incident waves only for now; SWASH's "
-                         "spectral boundary (BOUND SHAPESPEC) is not written yet: write that "
-                         "command by hand or use a regular wave")
     x, depth = wave_model_grid(case)
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
@@ -359,8 +370,7 @@ def export_swash(case, out_dir: str | Path) -> Path:
              f"INPGRID BOTTOM REGULAR {d.x_min:g} 0.0 0.0 {len(x)} 0 {s.dx:g} 1.0",
              "READINP BOTTOM 1.0 'bottom.txt' 1 0 FREE"]
     if s.incident is not None:
-        lines.append(f"BOUNDCOND SIDE WEST BTYPE WEAK CON REGULAR {s.incident.height:g} "
-                     f"{s.incident.period:g}")
+        lines += incident_commands(s.incident, case.numerics.tmax)
     if s.sponge_width > 0:
         lines.append(f"SPONGELAYER EAST {s.sponge_width:g}")
     if s.manning > 0:

@@ -13,7 +13,7 @@ from .. import _core
 from ..case.geometry import FLUID, ParticleSet, build_particles, speed_of_sound
 from ..case.schema import Case
 from .damping import damping_zones
-from .motion import set_body_velocities
+from .motion import BodyMover
 from .wavemaker import check_piston_room, make_paddle, paddle_excursion
 
 _DDT = {"none": 0, "molteni": 1, "fourtakas": 2}
@@ -74,6 +74,7 @@ class SPHModel:
             self.paddle = make_paddle(case)
             check_piston_room(case, paddle_excursion(case, self.paddle))
             self.motions.append(self.paddle)
+        self.mover = BodyMover(self.motions)
         self.damping = damping_zones(case)
         self.engine = self._make_engine(arrays)
 
@@ -91,7 +92,7 @@ class SPHModel:
     def step(self) -> float:
         """One time step; returns dt."""
         if self.motions:
-            set_body_velocities(self.engine, self.motions)
+            self.mover.apply(self.engine)
         return self.engine.step()
 
     def advance_to(self, t_end: float, max_steps: int | None = None) -> int:

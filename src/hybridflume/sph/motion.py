@@ -26,9 +26,26 @@ def displacement(motion, t: float) -> np.ndarray:
     raise TypeError(f"unknown motion {type(motion).__name__}")
 
 
-def set_body_velocities(engine, motions: list) -> None:
-    """Give body k = 1.. the velocity that takes it along its path over the next step."""
-    t, dt = engine.time, engine.dt_next
-    for k, motion in enumerate(motions, start=1):
-        v = (displacement(motion, t + dt) - displacement(motion, t)) / dt
-        engine.set_body_velocity(k, float(v[0]), float(v[1]))
+class BodyMover:
+    """Gives body k = 1.. the velocity that takes it along its path over the next step.
+
+    The end of one step is the start of the next (t + dt is the next step's t, bit for bit), so
+    the displacement there is kept and not evaluated twice: an irregular paddle at order 2 sums
+    thousands of terms per evaluation.
+    """
+
+    def __init__(self, motions: list):
+        self.motions = motions
+        self._end: tuple[float, list[np.ndarray]] | None = None
+
+    def apply(self, engine) -> None:
+        t, dt = engine.time, engine.dt_next
+        if self._end is not None and self._end[0] == t:
+            start = self._end[1]
+        else:
+            start = [displacement(m, t) for m in self.motions]
+        end = [displacement(m, t + dt) for m in self.motions]
+        self._end = (t + dt, end)
+        for k, (x0, x1) in enumerate(zip(start, end, strict=True), start=1):
+            v = (x1 - x0) / dt
+            engine.set_body_velocity(k, float(v[0]), float(v[1]))

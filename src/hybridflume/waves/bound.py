@@ -16,6 +16,8 @@ For close frequencies D tends to the set-down of Longuet-Higgins & Stewart (1962
 
 from __future__ import annotations
 
+from typing import NamedTuple
+
 import numpy as np
 
 from .dispersion import G, group_velocity_ratio, wavenumber
@@ -43,20 +45,41 @@ def longuet_higgins_stewart(f, depth: float, g: float = G):
     return -g * (2 * n - 0.5) / (g * depth - cg**2)
 
 
+class BoundPairs(NamedTuple):
+    """The bound long wave of a set of components, one entry per pair (f_j > f_i): elevation
+    amplitude D_ji a_i a_j of cos(omega t - dk x + phase)."""
+
+    i: np.ndarray
+    j: np.ndarray
+    omega: np.ndarray   # w_j - w_i [rad/s]
+    dk: np.ndarray      # k_j - k_i [1/m]
+    phase: np.ndarray   # phi_j - phi_i
+    amplitude: np.ndarray
+
+
+def bound_pairs(components: Components, depth: float, g: float = G,
+                min_frequency: float = 0.0) -> BoundPairs:
+    """All component pairs at least min_frequency [Hz] apart, with their bound long wave."""
+    f, a, phi = components.frequency, components.amplitude, components.phase
+    k = wavenumber(2 * np.pi * f, depth, g)
+    j, i = np.nonzero(np.tril(np.ones((len(f), len(f)), dtype=bool), -1))
+    j, i = np.where(f[j] > f[i], j, i), np.where(f[j] > f[i], i, j)
+    keep = f[j] - f[i] > max(min_frequency, 0.0)
+    j, i = j[keep], i[keep]
+    return BoundPairs(i, j, 2 * np.pi * (f[j] - f[i]), k[j] - k[i], phi[j] - phi[i],
+                      difference_coefficient(f[j], f[i], depth, g) * a[i] * a[j])
+
+
 def bound_long_wave(components: Components, depth: float, t, x: float = 0.0, g: float = G,
                     min_frequency: float = 0.0):
     """eta2-(x, t) [m] of all component pairs (those at least min_frequency [Hz] apart);
     components are referred to x = 0."""
-    f, a, phi = components.frequency, components.amplitude, components.phase
-    k = wavenumber(2 * np.pi * f, depth, g)
+    b = bound_pairs(components, depth, g, min_frequency)
     t = np.asarray(t, dtype=float)
-    out = np.zeros(t.shape)
-    for j in range(1, len(f)):
-        i = np.arange(j)
-        i = i[np.abs(f[j] - f[i]) > min_frequency]
-        coef = difference_coefficient(np.maximum(f[j], f[i]), np.minimum(f[j], f[i]), depth, g) \
-            * a[j] * a[i]
-        dtheta = (2 * np.pi * (f[j] - f[i]))[:, None] * t.ravel()[None, :] \
-            - ((k[j] - k[i]) * x)[:, None] + (phi[j] - phi[i])[:, None]
-        out += (coef[:, None] * np.cos(dtheta)).sum(axis=0).reshape(t.shape)
-    return out
+    flat = t.ravel()
+    out = np.empty(flat.shape)
+    step = max(1, 2_000_000 // max(len(b.omega), 1))
+    for s in range(0, len(flat), step):
+        theta = np.outer(flat[s:s + step], b.omega) + (b.phase - b.dk * x)
+        out[s:s + step] = np.cos(theta) @ b.amplitude
+    return out.reshape(t.shape)

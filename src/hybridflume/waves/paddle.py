@@ -18,7 +18,7 @@ from functools import cached_property
 
 import numpy as np
 
-from .bound import difference_coefficient
+from .bound import bound_pairs
 from .dispersion import G, wavenumber
 from .spectra import Components
 
@@ -146,15 +146,12 @@ def subharmonic_stroke(components: Components, depth: float, g: float = G,
 
     Returns (amplitude [pairs], angular frequency [pairs], phase [pairs]) of X2 = A sin(w t + p).
     """
-    f, a, phi = components.frequency, components.amplitude, components.phase
-    k = wavenumber(2 * np.pi * f, depth, g)
-    inv_m1 = 1.0 / biesel_height_to_stroke(k * depth)
-    j, i = np.nonzero(np.tril(np.ones((len(f), len(f)), dtype=bool), -1))
-    keep = np.abs(f[j] - f[i]) > max(min_frequency, 0.0)
-    j, i = np.where(f[j] > f[i], j, i)[keep], np.where(f[j] > f[i], i, j)[keep]
-    dk = k[j] - k[i]
-    coef = difference_coefficient(f[j], f[i], depth, g) / dk - 0.5 * (inv_m1[j] - inv_m1[i])
-    return (a[i] * a[j] / depth * coef, 2 * np.pi * (f[j] - f[i]), phi[j] - phi[i])
+    b = bound_pairs(components, depth, g, min_frequency)
+    a = components.amplitude
+    inv_m1 = 1.0 / biesel_height_to_stroke(
+        wavenumber(2 * np.pi * components.frequency, depth, g) * depth)
+    stroke = (b.amplitude / b.dk - 0.5 * a[b.i] * a[b.j] * (inv_m1[b.j] - inv_m1[b.i])) / depth
+    return stroke, b.omega, b.phase
 
 
 @dataclass(frozen=True)

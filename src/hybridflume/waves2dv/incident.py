@@ -14,6 +14,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..waves.bound import bound_pairs
 from ..waves.paddle import ramp
 from ..waves.spectra import Components
 from ..waves.stokes import StokesWave, linear_layer_velocity
@@ -40,18 +41,30 @@ class Harmonics:
 
 @dataclass
 class SpectralIncident(Harmonics):
-    """Linear superposition of components eta = sum a cos(w t + phi) at the boundary."""
+    """Linear superposition of components eta = sum a cos(w t + phi) at the boundary; at order 2
+    plus their bound long wave (waves.bound, pairs at least min_difference_frequency apart) with
+    the depth-uniform velocity that carries its flux, u = (dw/dk) eta2 / d (the volume balance
+    of the bound wave, as for the paddle in waves.paddle.subharmonic_stroke), so the boundary
+    does not radiate the free long waves a first-order signal would."""
 
     components: Components
     depth: float
     layers: int
     ramp_time: float = 0.0
+    order: int = 1
+    min_difference_frequency: float = 0.0
 
     def harmonics(self):
         c = self.components
         omega = 2 * np.pi * c.frequency
-        return omega, c.phase, c.amplitude, c.amplitude[:, None] * linear_layer_velocity(
-            omega, self.depth, self.layers)
+        parts = [(omega, c.phase, c.amplitude, c.amplitude[:, None] * linear_layer_velocity(
+            omega, self.depth, self.layers))]
+        if self.order >= 2:
+            b = bound_pairs(c, self.depth, min_frequency=self.min_difference_frequency)
+            u = b.amplitude * b.omega / b.dk / self.depth
+            parts.append((b.omega, b.phase, b.amplitude,
+                          np.repeat(u[:, None], self.layers, axis=1)))
+        return tuple(np.concatenate(p) for p in zip(*parts, strict=True))
 
 
 @dataclass
@@ -79,8 +92,10 @@ class RegularIncident(Harmonics):
         return omega, phase, eta_amp, np.array(rows)
 
 
-def incident_from_case(settings, depth: float, layers: int):
-    """The incident signal of a case's [wave_model.incident] for a boundary of depth d."""
+def incident_from_case(settings, depth: float, layers: int, duration: float):
+    """The incident signal of a case's [wave_model.incident] for a boundary of depth d, in a
+    run of the given duration [s] (difference frequencies below 1/duration are no wave within
+    it, as for the paddle: sph.wavemaker.make_paddle)."""
     from ..waves.spectra import Spectrum, discretise
 
     if settings.type == "regular":
@@ -88,4 +103,4 @@ def incident_from_case(settings, depth: float, layers: int):
                                settings.order)
     spectrum = Spectrum(settings.hm0, settings.tp, gamma=settings.gamma)
     comps = discretise(spectrum, settings.components, settings.discretisation, settings.seed)
-    return SpectralIncident(comps, depth, layers, settings.ramp)
+    return SpectralIncident(comps, depth, layers, settings.ramp, settings.order, 1.0 / duration)

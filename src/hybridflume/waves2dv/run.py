@@ -36,7 +36,8 @@ class WaveModelRun:
         self.log = open_log(self.run_dir)
         s = case.wave_model
         x, depth = wave_model_grid(case)
-        incident = incident_from_case(s.incident, float(depth[0]), s.layers) \
+        incident = incident_from_case(s.incident, float(depth[0]), s.layers,
+                                      case.numerics.tmax) \
             if s.incident is not None else None
         self.flume = NonHydrostaticFlume(depth, s.dx, s.layers, incident, s.sponge_width,
                                          s.manning, s.cflnumber, s.nonhydrostatic,
