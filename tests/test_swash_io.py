@@ -119,4 +119,5 @@ def test_export_swash_writes_a_spectral_boundary(tmp_path):
                                                  "gamma": 1.0, "order": 1, "ramp_time": 5.0}}})
     lines = export_swash(case, tmp_path).read_text().splitlines()
     assert "BOUND SHAPESPEC JONSWAP 1 SIG PEAK" in lines
-    assert "BOUNDCOND SIDE WEST BTYPE WEAK SMOOTHING 5 SEC CON SPECTRUM 0.1 2 CYCLE 600 SEC" in lines
+    assert ("BOUNDCOND SIDE WEST BTYPE WEAK SMOOTHING 5 SEC CON SPECTRUM 0.1 2 CYCLE 600 SEC"
+            in lines)
