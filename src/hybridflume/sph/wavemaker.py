@@ -89,6 +89,27 @@ def wave_summary(case: Case, excursion: tuple[float, float]
                      f"kd = {kd:.3f}, Ursell H L^2/d^3 = {ursell_number(height, length, depth):.2f}"
                      f", H/dp = {height / case.numerics.dp:.1f}"))
         found = check_regular_wave(height, period, depth, w.order, case.numerics.gravity)
+        rows += expected_height_loss(case, length)
     rows.append(("paddle stroke", f"{excursion[0]:+.4f} .. {excursion[1]:+.4f} m about "
                  f"x = {w.x:g} m"))
     return rows, found
+
+
+# Amplitude lost per wavelength by the SPH solver itself at the default coefh 1.2: 6.8-8.8 %
+# per period in the standing wave of validation/standing_wave (kd 0.92, dp 0.02-0.04 m),
+# whatever the viscosity, density diffusion, time step or dp.
+SPH_LOSS_PER_WAVELENGTH = 0.08
+
+
+def expected_height_loss(case: Case, length: float) -> list[tuple[str, str]]:
+    """A `check` row: the height the SPH solver is expected to lose by the farthest elevation
+    gauge, so a low height there is not taken for a paddle or set-up error."""
+    w = case.wavemaker
+    xs = [g.x for g in case.gauges if g.kind == "elevation" and g.x is not None and g.x > w.x]
+    if not xs or case.numerics.coefh != 1.2:
+        return []
+    n = (max(xs) - w.x) / length
+    loss = 1.0 - (1.0 - SPH_LOSS_PER_WAVELENGTH) ** n
+    return [("SPH height loss", f"about {SPH_LOSS_PER_WAVELENGTH:.0%} per wavelength (measured, "
+             f"validation/standing_wave): {n:.1f} L to the farthest gauge, so expect heights "
+             f"there about {loss:.0%} below the target")]
