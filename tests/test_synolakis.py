@@ -18,25 +18,42 @@ DATA = Path(__file__).resolve().parents[1] / ".." / "shared" / "validation" / "s
 COT_BETA, D, G = 19.85, 1.0, 9.81
 
 
-@pytest.mark.skipif(not DATA.exists(), reason=f"validation data not found at {DATA}")
-def test_non_breaking_run_up_within_10_percent_of_the_lab():
+def lab_run_up(hd: float, tolerance: float) -> float:
+    """Mean laboratory R/d of the runs with H/d within tolerance of hd."""
     lab = np.loadtxt(DATA / "nthmp_lab" / "Lab_runup.txt", comments="#")
-    hd = 0.0185
-    near = np.abs(lab[:, 0] - hd) <= 0.0011
-    lab_r = lab[near, 1].mean()
+    return lab[np.abs(lab[:, 0] - hd) <= tolerance, 1].mean()
 
-    dx, x_toe = 0.025, 30.0
+
+def model_run_up(hd: float, layers: int, t_star_end: float, dx: float = 0.025,
+                 land: float = 6.0) -> float:
+    """Highest wetted bed level R/d of the wave model up to t* = t sqrt(g/d) = t_star_end."""
+    x_toe = 30.0
     x_shore = x_toe + COT_BETA * D
-    x = (np.arange(int((x_shore + 6.0) / dx)) + 0.5) * dx
+    x = (np.arange(int((x_shore + land) / dx)) + 0.5) * dx
     depth = np.where(x < x_toe, D, D - (x - x_toe) / COT_BETA)
-    flume = NonHydrostaticFlume(depth, dx, 2, cfl=0.4)
-    height = hd * D
-    gamma = np.sqrt(3 * height / (4 * D**3))
-    flume.set_solitary(height, x_toe - np.arccosh(np.sqrt(20.0)) / gamma, depth=D)
+    flume = NonHydrostaticFlume(depth, dx, layers, cfl=0.4)
+    gamma = np.sqrt(3 * hd / 4)
+    flume.set_solitary(hd * D, x_toe - np.arccosh(np.sqrt(20.0)) / gamma, depth=D)
     run_up = -np.inf
-    t_end = flume.model.time + (x_shore - x_toe + 15.0) / np.sqrt(G * D) + 40.0 / np.sqrt(G / D)
-    while flume.model.time < t_end:
+    while flume.model.time < t_star_end / np.sqrt(G / D):
         flume.advance_to(flume.model.time + 0.02)
         wet = flume.model.zeta + depth > 1e-3 * D
         run_up = max(run_up, float(-depth[wet].min()))
-    assert run_up / D == pytest.approx(lab_r, rel=0.10)
+    return run_up / D
+
+
+@pytest.mark.skipif(not DATA.exists(), reason=f"validation data not found at {DATA}")
+def test_non_breaking_run_up_within_10_percent_of_the_lab():
+    # Until the wave has run 15 d past the shoreline, plus 40 in t* for the run-up (d = 1 m).
+    assert model_run_up(0.0185, 2, COT_BETA + 15.0 + 40.0) == pytest.approx(
+        lab_run_up(0.0185, 0.0011), rel=0.10)
+
+
+@pytest.mark.skipif(not DATA.exists(), reason=f"validation data not found at {DATA}")
+def test_breaking_run_up_within_15_percent_of_the_lab_and_the_backwash_completes():
+    # H/d = 0.3 breaks on the slope (hydrostatic front approximation); lab R/d 0.530 (mean of
+    # the 9 runs within 0.03). Measured with 3 layers: R/d 0.535-0.537 (+1 %) whatever the
+    # output interval, and the run goes on through the backwash to t* = 80. Without vertical
+    # advection it was 0.462 (-13 %) and became unstable in the backwash at t* = 61-66.
+    r = model_run_up(0.3, 3, 80.0, land=20.0)
+    assert r == pytest.approx(lab_run_up(0.3, 0.03), rel=0.15)

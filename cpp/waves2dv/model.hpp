@@ -106,7 +106,7 @@ private:
                                     std::vector<double>& u_out) const;
 
     WaveModelParams p_;
-    std::vector<double> h_, hface_, ustar_, w_old_, slope_u_;
+    std::vector<double> h_, hface_, ustar_, w_old_, slope_u_, omega_;
     std::vector<double> sponge_cell_, sponge_face_, u_west_, u_east_;
     int sponge_start_ = 0;
     std::vector<double> inc_omega_, inc_phase_, inc_eta_, inc_u_;
