@@ -52,7 +52,7 @@ def test_non_breaking_run_up_within_10_percent_of_the_lab():
 @pytest.mark.skipif(not DATA.exists(), reason=f"validation data not found at {DATA}")
 def test_breaking_run_up_within_15_percent_of_the_lab_and_the_backwash_completes():
     # H/d = 0.3 breaks on the slope (hydrostatic front approximation); lab R/d 0.530 (mean of
-    # the 9 runs within 0.03). Measured with 3 layers: R/d 0.535-0.537 (+1 %) whatever the
+    # the 9 runs within 0.03). Measured with 3 layers: R/d 0.537-0.538 (+1 %) whatever the
     # output interval, and the run goes on through the backwash to t* = 80. Without vertical
     # advection it was 0.462 (-13 %) and became unstable in the backwash at t* = 61-66.
     r = model_run_up(0.3, 3, 80.0, land=20.0)

@@ -47,7 +47,10 @@ void WaveModel::step(double dt, const std::vector<double>& u_west,
     for (int i = 0; i < n; ++i) {
         h_[i] = std::max(zeta[i] + depth[i], 0.0);
         wet_[i] = h_[i] > hmin;
-        hydro_[i] = !wet_[i] || breaking[i];
+        // Columns much flatter than a cell (h < 0.4 dx) are hydrostatic: there kh is small
+        // anyway, and their stiff Keller box drove 2 dx oscillations in the thin backwash of
+        // a breaking run-up (Synolakis H/d = 0.3 blew up at t* = 58-63 without this).
+        hydro_[i] = !wet_[i] || breaking[i] || h_[i] < 0.4 * p_.dx;
     }
     for (int j = 0; j <= n; ++j) {
         const int a = std::max(j - 1, 0), b = std::min(j, n - 1);
@@ -198,22 +201,16 @@ void WaveModel::predictor(double dt) {
         }
     }
     // Momentum with the surface gradient at t^n (the level is updated after the pressure
-    // correction) and second-order upwind advection.
+    // correction) and momentum-conservative advection everywhere (DESIGN.md section 5). The
+    // second-order upwind advective form it replaced gave lower Beji & Battjes correlations
+    // (WG6-WG11: 0.878 0.690 0.925 0.884 0.921 0.889 against 0.894 0.717 0.938 0.902 0.936
+    // 0.911) and slowed bores down.
     for (int j = 1; j < n; ++j) {
         if (!open_[j]) continue;  // closed faces stay at rest
         for (int k = 0; k < K; ++k) {
             const size_t f = (size_t)j * K + k;
             const double uf = u[f];
-            // Second-order upwind (Fromm-free BDF2 stencil), first order next to the boundaries.
-            double dudx;
-            if (uf > 0.0)
-                dudx = j >= 2 ? (3.0 * uf - 4.0 * u[f - K] + u[f - 2 * K]) / (2.0 * dx)
-                              : (uf - u[f - K]) / dx;
-            else
-                dudx = j <= n - 2 ? (-3.0 * uf + 4.0 * u[f + K] - u[f + 2 * K]) / (2.0 * dx)
-                                  : (u[f + K] - uf) / dx;
-            double adv = (hydro_[j - 1] || hydro_[j]) ? conservative_advection(j, k)
-                                                      : uf * dudx;
+            double adv = conservative_advection(j, k);
             // Vertical advection omega du/dsigma across the layer interfaces, central:
             //   [omega_top (u_{k+1} - u_k) + omega_bot (u_k - u_{k-1})] / (2 h_k).
             // First-order upwind was measured too diffusive: a K = 3, kd = 7 standing wave lost

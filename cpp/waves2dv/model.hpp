@@ -3,13 +3,15 @@
 // Equations (Zijlema & Stelling 2008; Zijlema, Stelling & Smit 2011), K equidistant sigma layers
 // of thickness h/K, h = zeta + d:
 //   global continuity   d zeta/dt + d/dx sum_k (h_k u_k) = 0
-//   layer momentum      d u_k/dt + u_k d u_k/dx = -g d zeta/dx - P_k(q) - friction (bed layer)
+//   layer momentum      d u_k/dt + u_k d u_k/dx + [omega du/dsigma]_k
+//                         = -g d zeta/dx - P_k(q) - friction (bed layer)
 //   vertical momentum   d w/dt = -d q/dz                       (Keller box over each layer)
 //   layer continuity    d(h_k u_k)/dx + omega_{k+1} - omega_k = 0,  omega_m = w_m - u_m dz_m/dx
 // with q the non-hydrostatic pressure (divided by rho) at the layer interfaces, q = 0 at the
 // surface, omega_0 = 0 at the bed (w_0 = -u d(d)/dx).
 // Discretisation: staggered grid (zeta, q, w at cell centres; u at faces); momentum predictor
-// with the surface gradient at t^n and second-order upwind advection of u, pressure correction,
+// with the surface gradient at t^n, momentum-conservative horizontal and central vertical
+// advection of u, pressure correction,
 // then the water level from the new velocities with upwinded face depths (Stelling &
 // Duinmeijer 2003): forward-backward in time, and the surface moves exactly with the layer
 // continuity's vertical velocity;
@@ -22,7 +24,8 @@
 // The slope terms u_m dz_m/dx of omega are taken from the predictor u* (not iterated).
 // Wetting and drying (Stelling & Duinmeijer 2003): the face depth is the upwind water level
 // over the higher of the two beds; faces shallower than min_depth are closed, cells shallower
-// are dry and hydrostatic (q = 0), as are faces next to a dry cell.
+// are dry and hydrostatic (q = 0), as are faces next to a dry cell, and columns shallower than
+// 0.4 dx are hydrostatic.
 // Breaking: the hydrostatic front approximation (Smit, Zijlema & Stelling 2013): a column
 // whose surface rises faster than alpha sqrt(g h) (alpha = 0.6) starts to break, and a column
 // next to a breaking one keeps breaking while it rises faster than beta sqrt(g h) (beta = 0.3).
@@ -30,11 +33,10 @@
 // the faces between it and its neighbours keep their pressure gradient, so the non-breaking
 // side can still correct the flow it hands over (without that the vertical velocity behind a
 // bore front grows without bound).
-// Advection: momentum-conservative (Stelling & Duinmeijer 2003, first-order upwind) at the faces
-// of breaking and dry columns, so a bore moves with the jump speed of its momentum balance; the
-// second-order upwind advective form elsewhere, where the flow is smooth and both forms agree
-// (the conservative form everywhere was measured to go unstable in thin run-down water).
-// Differences from SWASH: the advective form away from fronts, no vertical advection of u.
+// Advection: momentum-conservative (Stelling & Duinmeijer 2003, first-order upwind) everywhere,
+// so a bore moves with the jump speed of its momentum balance; vertical advection through the
+// layer interfaces with omega from the layer continuity, central (first-order upwind there was
+// measured too diffusive).
 #pragma once
 #include <cstddef>
 #include <cstdint>
