@@ -191,12 +191,14 @@ void WaveModel::predictor(double dt) {
         for (int i = 0; i < n; ++i) {
             const double* uw = &u[(size_t)i * K];
             const double* ue = &u[(size_t)(i + 1) * K];
-            double mean = 0.0;  // K dx dh_k/dt = -(the mean of the layer flux differences)
-            for (int k = 0; k < K; ++k) mean += hface_[i + 1] * ue[k] - hface_[i] * uw[k];
-            mean /= K;
             double* om = &omega_[(size_t)i * (K + 1)];
-            for (int k = 0; k < K; ++k)
-                om[k + 1] = om[k] - (hface_[i + 1] * ue[k] - hface_[i] * uw[k] - mean) / (K * dx);
+            double mean = 0.0;  // K dx dh_k/dt = -(the mean of the layer flux differences)
+            for (int k = 0; k < K; ++k) {
+                om[k + 1] = hface_[i + 1] * ue[k] - hface_[i] * uw[k];  // held until the sum
+                mean += om[k + 1];
+            }
+            mean /= K;
+            for (int k = 0; k < K; ++k) om[k + 1] = om[k] - (om[k + 1] - mean) / (K * dx);
             om[K] = 0.0;  // round-off
         }
     }

@@ -95,10 +95,10 @@ def wave_summary(case: Case, excursion: tuple[float, float]
     return rows, found
 
 
-# Amplitude lost per wavelength by the SPH solver itself at the default coefh 1.2: 6.8-8.8 %
+# Amplitude lost per wavelength by the SPH solver itself at coefh 1.2 (the default): 6.8-8.8 %
 # per period in the standing wave of validation/standing_wave (kd 0.92, dp 0.02-0.04 m),
 # whatever the viscosity, density diffusion, time step or dp.
-SPH_LOSS_PER_WAVELENGTH = 0.08
+SPH_LOSS_PER_WAVELENGTH, SPH_LOSS_COEFH = 0.08, 1.2
 
 
 def expected_height_loss(case: Case, length: float) -> list[tuple[str, str]]:
@@ -106,7 +106,7 @@ def expected_height_loss(case: Case, length: float) -> list[tuple[str, str]]:
     gauge, so a low height there is not taken for a paddle or set-up error."""
     w = case.wavemaker
     xs = [g.x for g in case.gauges if g.kind == "elevation" and g.x is not None and g.x > w.x]
-    if not xs or case.numerics.coefh != 1.2:
+    if not xs or case.numerics.coefh != SPH_LOSS_COEFH:
         return []
     n = (max(xs) - w.x) / length
     loss = 1.0 - (1.0 - SPH_LOSS_PER_WAVELENGTH) ** n

@@ -21,7 +21,7 @@ from typing import NamedTuple
 import numpy as np
 
 from .dispersion import G, group_velocity_ratio, wavenumber
-from .spectra import Components
+from .spectra import Components, cosine_sum
 
 
 def difference_coefficient(f1, f2, depth: float, g: float = G):
@@ -75,11 +75,4 @@ def bound_long_wave(components: Components, depth: float, t, x: float = 0.0, g: 
     """eta2-(x, t) [m] of all component pairs (those at least min_frequency [Hz] apart);
     components are referred to x = 0."""
     b = bound_pairs(components, depth, g, min_frequency)
-    t = np.asarray(t, dtype=float)
-    flat = t.ravel()
-    out = np.empty(flat.shape)
-    step = max(1, 2_000_000 // max(len(b.omega), 1))
-    for s in range(0, len(flat), step):
-        theta = np.outer(flat[s:s + step], b.omega) + (b.phase - b.dk * x)
-        out[s:s + step] = np.cos(theta) @ b.amplitude
-    return out.reshape(t.shape)
+    return cosine_sum(t, b.omega, b.phase - b.dk * x, b.amplitude)

@@ -20,7 +20,7 @@ import numpy as np
 
 from .bound import bound_pairs
 from .dispersion import G, wavenumber
-from .spectra import Components
+from .spectra import Components, cosine_sum
 
 URSELL_LIMIT = 8 * np.pi**2 / 3
 MCCOWAN = 0.78
@@ -180,17 +180,9 @@ class IrregularPaddle:
         return tuple(np.concatenate(p) for p in zip(*parts, strict=True))
 
     def _sum(self, t):
-        """(e, de/dt) without the ramp; long time arrays in chunks (N^2/2 pair terms each)."""
-        t = np.asarray(t, dtype=float)
+        """(e, de/dt) without the ramp: e = sum A sin(w t + p) = sum A cos(w t + p - pi/2)."""
         amp, om, ph = self._harmonics
-        flat = t.ravel()
-        e, de = np.empty(flat.shape), np.empty(flat.shape)
-        step = max(1, 2_000_000 // len(amp))
-        for i in range(0, len(flat), step):
-            phase = np.outer(flat[i:i + step], om) + ph
-            e[i:i + step] = np.sin(phase) @ amp
-            de[i:i + step] = np.cos(phase) @ (amp * om)
-        return e.reshape(t.shape), de.reshape(t.shape)
+        return cosine_sum(t, om, ph - 0.5 * np.pi, amp), cosine_sum(t, om, ph, amp * om)
 
     def displacement(self, t):
         return ramp(t, self.ramp_time)[0] * self._sum(t)[0]

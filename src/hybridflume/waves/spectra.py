@@ -175,3 +175,15 @@ def discretise(spectrum: Spectrum, n: int, method: str = "uniform", seed: int = 
                                                              strict=True)])
     return Components(frequency=0.5 * (edges[1:] + edges[:-1]), bandwidth=np.diff(edges),
                       amplitude=np.sqrt(2 * energy), phase=phase)
+
+
+def cosine_sum(t, omega, phase, amplitude) -> np.ndarray:
+    """sum_n A_n cos(w_n t + p_n) at the times t (any shape), in chunks of the time axis so a
+    long record of many terms (N^2/2 pairs of a bound wave) stays within memory."""
+    t = np.asarray(t, dtype=float)
+    flat = t.ravel()
+    out = np.empty(flat.shape)
+    step = max(1, 2_000_000 // max(len(omega), 1))
+    for s in range(0, len(flat), step):
+        out[s:s + step] = np.cos(np.outer(flat[s:s + step], omega) + phase) @ amplitude
+    return out.reshape(t.shape)
