@@ -2,9 +2,10 @@
 
     python validation/standing_wave/run.py DP [PERIODS] [key=value ...]
 
-key=value: `amplitude` [m] and `period` [s] of the wave, or any [numerics] field
-(visco=0, densitydt=none, coefh=1.6, ...). The tank is half a wavelength long (mode 1) on
-d = 0.66 m; the default period 2 s is Wave #1's (kd = 0.92), so the wave is the one the flume
+key=value: `amplitude` [m] and `period` [s] of the wave, `mode` (the tank is `mode` half
+wavelengths long, default 1: more tell the walls' share of the loss from the rest), `settle` [s]
+of still water before the wave starts (settled rather than lattice particles), or any
+[numerics] field (visco=0, densitydt=none, coefh=1.6, ...). The depth is d = 0.66 m; the default period 2 s is Wave #1's (kd = 0.92), so the wave is the one the flume
 tests propagate, without a paddle, a damping zone or gauges. The fluid starts flat with the
 linear standing-wave velocity field (Dean & Dalrymple 1991, eq. 4.33, phase where eta = 0).
 
@@ -32,15 +33,16 @@ DEPTH, PERIOD, AMPLITUDE = 0.66, 2.0, 0.03
 
 
 def standing_wave(dp: float, periods: float, amplitude: float = AMPLITUDE, period: float = PERIOD,
-                  **numerics) -> dict:
+                  settle: float = 0.0, mode: int = 1, **numerics) -> dict:
     k = wavenumber(2 * np.pi / period, DEPTH)
-    length = np.pi / k
+    length = mode * np.pi / k
     omega = 2 * np.pi / period
     case = validate_case({
-        "numerics": {"dp": dp, "tmax": periods * period, **numerics},
+        "numerics": {"dp": dp, "tmax": settle + periods * period, **numerics},
         "domain": {"bathymetry": [[0.0, -DEPTH], [length, -DEPTH]], "x_max": length,
                    "z_top": 0.2}})
     model = SPHModel(case)
+    model.advance_to(settle)  # still water first: the wave then starts on settled particles
     state = model.state()
     fluid = state["type"] == FLUID
     x, z = state["x"][fluid], state["z"][fluid]
@@ -59,7 +61,7 @@ def standing_wave(dp: float, periods: float, amplitude: float = AMPLITUDE, perio
         internal = B / rho0 * r**6 / 6.0 + B / (rho0 * r)   # int p / rho^2 d rho, Tait gamma 7
         return model.params.mass_fluid * np.sum(
             0.5 * (a["vx"][keep] ** 2 + a["vz"][keep] ** 2) + g * a["z"][keep] + internal)
-    while model.time < periods * period:
+    while model.time < settle + periods * period:
         model.advance_to(model.time + period / 100)
         a = model.engine.arrays()
         keep = a["type"] == FLUID
@@ -67,7 +69,7 @@ def standing_wave(dp: float, periods: float, amplitude: float = AMPLITUDE, perio
         # Projection of the velocity field on the mode's shape (filters particle noise out).
         su = -np.cosh(k * (pz + DEPTH)) * np.sin(k * px)
         sw = np.sinh(k * (pz + DEPTH)) * np.cos(k * px)
-        times.append(model.time)
+        times.append(model.time - settle)
         energy.append(total_energy(a, keep))
         modal.append(np.sum(a["vx"][keep] * su + a["vz"][keep] * sw)
                      / np.sum(su**2 + sw**2) / scale)
@@ -96,7 +98,7 @@ if __name__ == "__main__":
     for arg in sys.argv[3:]:
         key, value = arg.split("=")
         try:
-            overrides[key] = float(value)
+            overrides[key] = int(value) if key == "mode" else float(value)
         except ValueError:
             overrides[key] = value
     r = standing_wave(dp, periods, **overrides)

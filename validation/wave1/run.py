@@ -1,6 +1,6 @@
 """Seed appendix D Wave #1 in SPH (Altomare et al. 2017): regular and irregular generation.
 
-    python validation/wave1/run.py regular DP [TMAX]     # heights, Taylor statistics, Kr
+    python validation/wave1/run.py regular DP [TMAX] [key=value ...]   # [numerics] overrides
     python validation/wave1/run.py irregular DP ORDER    # JONSWAP Hm0, Tp, long waves
 
 regular: H = 0.15 m, T = 2 s, d = 0.66 m, damping zone 11-15.5 m (the paper's tank); prints the
@@ -13,7 +13,8 @@ in a 30 m tank with a damping zone from 26 m; the window ends before the first f
 from the paddle returns to the gauges from the end wall. Prints Hm0 and Tp at WG2 against the
 target, and the low-frequency (f < fp/2) elevation against Hasselmann's bound long wave:
 its variance and the variance of the difference (the free long waves), for order 1 and 2.
-Records are saved next to this script as .npz (not committed).
+Regular runs go into runs/ next to this script (gauges in NetCDF, checkpoints): running the same
+command again continues a killed run. Irregular records are saved as .npz. Neither is committed.
 """
 
 from __future__ import annotations
@@ -22,13 +23,17 @@ import sys
 from pathlib import Path
 
 import numpy as np
+import xarray as xr
 
 HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE.parents[1] / "tests"))
 from hybridflume.analysis.spectral import spectral_parameters, variance_spectrum  # noqa: E402
 from hybridflume.analysis.zero_crossing import individual_waves  # noqa: E402
 from hybridflume.case.schema import validate_case  # noqa: E402
+from hybridflume.io.checkpoint import CHECKPOINT  # noqa: E402
+from hybridflume.io.rundir import GAUGES  # noqa: E402
 from hybridflume.sph import SPHModel  # noqa: E402
+from hybridflume.sph.run import SPHRun  # noqa: E402
 from hybridflume.waves.bound import bound_long_wave  # noqa: E402
 from hybridflume.waves.dispersion import G  # noqa: E402
 from test_wave_generation_sph import SAMPLE, run_gauges, wave1_report  # noqa: E402
@@ -38,17 +43,27 @@ from conftest import wave1_case  # noqa: E402
 ALONG = (1.0, 2.0, 3.0, 4.0, 5.0, 8.0, 9.0, 10.0)
 
 
-def regular(dp: float, tmax: float) -> None:
-    data = wave1_case(dp=dp, tmax=tmax)
+def run_resumable(case, run_dir: Path) -> tuple[np.ndarray, dict[str, np.ndarray], float]:
+    """Run into run_dir (gauges flushed, checkpoints), continuing a killed run found there, so a
+    run longer than a session is not lost; returns (t, {variable: series}, wall seconds)."""
+    resume = (run_dir / CHECKPOINT).exists()
+    sim = SPHRun(case, run_dir, resume=resume, overwrite=not resume)
+    summary = sim.run()
+    with xr.open_dataset(run_dir / GAUGES) as ds:
+        return ds["time"].values, {v: ds[v].values for v in ds.data_vars}, summary.wall_seconds
+
+
+def regular(dp: float, tmax: float, **numerics) -> None:
+    data = wave1_case(dp=dp, tmax=tmax, **numerics)
     data["gauges"] += [{"name": f"x{x:g}", "kind": "elevation", "x": x} for x in ALONG]
-    case = validate_case(data)
-    t, series, wall = run_gauges(case)
-    np.savez(HERE / f"regular_dp{dp:g}.npz", t=t, **series)
+    data["output"]["snapshot_interval"] = tmax  # the gauges are what is analysed
+    name = "_".join([f"regular_dp{dp:g}"] + [f"{k}{v:g}" for k, v in sorted(numerics.items())])
+    t, series, wall = run_resumable(validate_case(data), HERE / "runs" / name)
     periods = int((tmax - 10.0) // 2.0)
     window = (tmax - 2.0 * periods, tmax)
     report = wave1_report(t, series, window)
-    print(f"Wave #1 regular, dp = {dp:g} m (H/dp = {0.15 / dp:.1f}), window {window} s, "
-          f"{wall:.0f} s wall")
+    print(f"Wave #1 regular, dp = {dp:g} m (H/dp = {0.15 / dp:.1f}) {numerics}, window {window} s"
+          f", {wall:.0f} s wall")
     for i in range(3):
         r = report[f"wg{i + 1}"]
         ts = r["taylor"]
@@ -98,6 +113,7 @@ def irregular(dp: float, order: int, tmax: float = 22.0) -> None:
 if __name__ == "__main__":
     kind, dp = sys.argv[1], float(sys.argv[2])
     if kind == "regular":
-        regular(dp, float(sys.argv[3]) if len(sys.argv) > 3 else 16.0)
+        overrides = {k: float(v) for k, v in (arg.split("=") for arg in sys.argv[4:])}
+        regular(dp, float(sys.argv[3]) if len(sys.argv) > 3 else 16.0, **overrides)
     else:
         irregular(dp, int(sys.argv[3]))

@@ -95,10 +95,15 @@ def wave_summary(case: Case, excursion: tuple[float, float]
     return rows, found
 
 
-# Amplitude lost per wavelength by the SPH solver itself at coefh 1.2 (the default): 6.8-8.8 %
-# per period in the standing wave of validation/standing_wave (kd 0.92, dp 0.02-0.04 m),
-# whatever the viscosity, density diffusion, time step or dp.
-SPH_LOSS_PER_WAVELENGTH, SPH_LOSS_COEFH = 0.08, 1.2
+# What the SPH flume does to a regular wave, measured on Wave #1 (kd 0.92, validation/wave1:
+# harmonic fits at 11 gauges from 1 to 10 m, dp 0.02-0.04 m, coefh 1.2-2.0, alpha
+# 0.003-0.01). 1 m from the paddle the first harmonic is 1-5 % below that of the fully
+# nonlinear wave of height H (Fenton's stream function, 72.8 mm for Wave #1, not H/2 = 75 mm),
+# the crest-to-trough height 1-3 % below H. Then 5.3-6.8 % is lost per wavelength in six of the
+# seven runs (3.4 % in the seventh). It does not shrink with dp and is not the artificial
+# viscosity's Lamb decay, which would scale with alpha h.
+SPH_LOSS_NEAR_PADDLE, SPH_LOSS_PER_WAVELENGTH = 0.03, 0.06
+SPH_LOSS_COEFH_RANGE = (1.2, 2.0)
 
 
 def expected_height_loss(case: Case, length: float) -> list[tuple[str, str]]:
@@ -106,10 +111,12 @@ def expected_height_loss(case: Case, length: float) -> list[tuple[str, str]]:
     gauge, so a low height there is not taken for a paddle or set-up error."""
     w = case.wavemaker
     xs = [g.x for g in case.gauges if g.kind == "elevation" and g.x is not None and g.x > w.x]
-    if not xs or case.numerics.coefh != SPH_LOSS_COEFH:
+    low, high = SPH_LOSS_COEFH_RANGE
+    if not xs or not low <= case.numerics.coefh <= high:
         return []
     n = (max(xs) - w.x) / length
-    loss = 1.0 - (1.0 - SPH_LOSS_PER_WAVELENGTH) ** n
-    return [("SPH height loss", f"about {SPH_LOSS_PER_WAVELENGTH:.0%} per wavelength (measured, "
-             f"validation/standing_wave): {n:.1f} L to the farthest gauge, so expect heights "
-             f"there about {loss:.0%} below the target")]
+    kept = (1.0 - SPH_LOSS_NEAR_PADDLE) * (1.0 - SPH_LOSS_PER_WAVELENGTH) ** n
+    return [("SPH height loss", f"about {SPH_LOSS_NEAR_PADDLE:.0%} near the paddle, then "
+             f"{SPH_LOSS_PER_WAVELENGTH:.0%} per wavelength (measured, validation/wave1): "
+             f"{n:.1f} L to the farthest gauge, so expect heights there about {1 - kept:.0%} "
+             "below the target")]
