@@ -114,6 +114,14 @@ def test_check_prints_the_wave_and_its_warnings(tmp_path):
     assert "SPH height loss" in text and "1.6 L" in text and "about 12%" in text
 
 
+def test_check_warns_of_the_larger_height_loss_below_the_measured_coefh():
+    from hybridflume.case.schema import validate_case
+    from hybridflume.sph.wavemaker import expected_height_loss
+
+    [(name, text)] = expected_height_loss(validate_case(wave1_case(dp=0.04, coefh=1.0)), 4.524)
+    assert name == "SPH height loss" and "coefh 1" in text and "use coefh >= 1.2" in text
+
+
 def test_series_paddle_file_is_found_relative_to_the_case(tmp_path):
     import tomli_w
 

@@ -111,9 +111,16 @@ def expected_height_loss(case: Case, length: float) -> list[tuple[str, str]]:
     gauge, so a low height there is not taken for a paddle or set-up error."""
     w = case.wavemaker
     xs = [g.x for g in case.gauges if g.kind == "elevation" and g.x is not None and g.x > w.x]
-    low, high = SPH_LOSS_COEFH_RANGE
-    if not xs or not low <= case.numerics.coefh <= high:
+    if not xs:
         return []
+    coefh = case.numerics.coefh
+    low, high = SPH_LOSS_COEFH_RANGE
+    if coefh < low:
+        return [("SPH height loss", f"not measured at coefh {coefh:g}, but larger than at "
+                 f"{low:g}: at 0.9 a standing wave lost 19 % per period "
+                 f"(validation/standing_wave); use coefh >= {low:g} to propagate waves")]
+    if coefh > high:
+        return [("SPH height loss", f"not measured above coefh {high:g}")]
     n = (max(xs) - w.x) / length
     kept = (1.0 - SPH_LOSS_NEAR_PADDLE) * (1.0 - SPH_LOSS_PER_WAVELENGTH) ** n
     return [("SPH height loss", f"about {SPH_LOSS_NEAR_PADDLE:.0%} near the paddle, then "
