@@ -5,8 +5,9 @@
 key=value: `amplitude` [m] and `period` [s] of the wave, `mode` (the tank is `mode` half
 wavelengths long, default 1: more tell the walls' share of the loss from the rest), `settle` [s]
 of still water before the wave starts (settled rather than lattice particles), or any
-[numerics] field (visco=0, densitydt=none, coefh=1.6, ...). The depth is d = 0.66 m; the default period 2 s is Wave #1's (kd = 0.92), so the wave is the one the flume
-tests propagate, without a paddle, a damping zone or gauges. The fluid starts flat with the
+[numerics] field (visco=0, densitydt=none, coefh=1.6, ...). The depth is d = 0.66 m; the
+default period 2 s is Wave #1's (kd = 0.92), so the wave is the one the flume tests propagate,
+without a paddle, a damping zone or gauges. The fluid starts flat with the
 linear standing-wave velocity field (Dean & Dalrymple 1991, eq. 4.33, phase where eta = 0).
 
 Measured: the velocity field projected on the mode's shape (so particle noise does not count)
