@@ -35,12 +35,13 @@ from hybridflume.io.rundir import GAUGES  # noqa: E402
 from hybridflume.sph import SPHModel  # noqa: E402
 from hybridflume.sph.run import SPHRun  # noqa: E402
 from hybridflume.waves.bound import bound_long_wave  # noqa: E402
-from hybridflume.waves.dispersion import G  # noqa: E402
-from test_wave_generation_sph import SAMPLE, run_gauges, wave1_report  # noqa: E402
+from hybridflume.waves.dispersion import G, wavelength  # noqa: E402
+from test_wave_generation_sph import DEPTH, SAMPLE, run_gauges, wave1_report  # noqa: E402
 
 from conftest import wave1_case  # noqa: E402
 
 ALONG = (1.0, 2.0, 3.0, 4.0, 5.0, 8.0, 9.0, 10.0)
+PERIOD = 2.0
 
 
 def run_resumable(case, run_dir: Path) -> tuple[np.ndarray, dict[str, np.ndarray], float]:
@@ -51,6 +52,24 @@ def run_resumable(case, run_dir: Path) -> tuple[np.ndarray, dict[str, np.ndarray
     summary = sim.run()
     with xr.open_dataset(run_dir / GAUGES) as ds:
         return ds["time"].values, {v: ds[v].values for v in ds.data_vars}, summary.wall_seconds
+
+
+def first_harmonic_decay(t, series, window, xs) -> tuple[np.ndarray, float, float]:
+    """First-harmonic amplitude at each x (least squares with the mean and the second harmonic
+    over the window), its exponential decay per wavelength [-] along the tank, and the slope of
+    its phase against the linear wavenumber [-]."""
+    grid = np.arange(*window, SAMPLE)
+    w = 2 * np.pi / PERIOD
+    basis = np.column_stack([np.cos(w * grid), np.sin(w * grid), np.ones_like(grid),
+                             np.cos(2 * w * grid), np.sin(2 * w * grid)])
+    coef = np.array([np.linalg.lstsq(basis, np.interp(grid, t, series[name]), rcond=None)[0]
+                     for name in xs.values()])
+    amplitude = np.hypot(coef[:, 0], coef[:, 1])
+    x = np.array(list(xs))
+    length = wavelength(PERIOD, DEPTH)
+    decay = 1.0 - np.exp(np.polyfit(x, np.log(amplitude), 1)[0] * length)
+    k_slope = np.polyfit(x, np.unwrap(np.arctan2(coef[:, 1], coef[:, 0])), 1)[0]
+    return amplitude, decay, k_slope * length / (2 * np.pi) - 1.0
 
 
 def regular(dp: float, tmax: float, **numerics) -> None:
@@ -82,6 +101,13 @@ def regular(dp: float, tmax: float, **numerics) -> None:
         heights.append(h.mean())
     print("  H along the tank: " + ", ".join(f"x = {x:g}: {h:.4f}" for x, h in
                                              zip(ALONG, heights, strict=True)))
+    xs = dict(sorted({**{x: f"x{x:g}_eta" for x in ALONG},
+                      **{x: f"wg{i + 1}_eta" for i, x in enumerate((6.0, 6.5, 7.1))}}.items()))
+    amplitude, decay, k_error = first_harmonic_decay(t, series, window, xs)
+    print("  first harmonic [mm]: " + ", ".join(f"x = {x:g}: {1000 * a:.1f}" for x, a in
+                                              zip(xs, amplitude, strict=True)))
+    print(f"  first harmonic decay {100 * decay:.1f} % per wavelength; wavenumber "
+          f"{100 * k_error:+.1f} % against linear theory")
 
 
 def irregular(dp: float, order: int, tmax: float = 22.0) -> None:

@@ -100,8 +100,8 @@ def wave_summary(case: Case, excursion: tuple[float, float]
 # 0.003-0.01). 1 m from the paddle the first harmonic is 1-5 % below that of the fully
 # nonlinear wave of height H (Fenton's stream function, 72.8 mm for Wave #1, not H/2 = 75 mm),
 # the crest-to-trough height 1-3 % below H. Then 5.3-6.8 % is lost per wavelength in six of the
-# seven runs (3.4 % in the seventh). It does not shrink with dp and is not the artificial
-# viscosity's Lamb decay, which would scale with alpha h.
+# seven runs (3.4 % in the seventh); 9.1 % at dp 0.015 m. It does not shrink with dp and is not
+# the artificial viscosity's Lamb decay, which would scale with alpha h.
 SPH_LOSS_NEAR_PADDLE, SPH_LOSS_PER_WAVELENGTH = 0.03, 0.06
 SPH_LOSS_COEFH_RANGE = (1.2, 2.0)
 
