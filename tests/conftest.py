@@ -2,9 +2,13 @@
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+
+import numpy as np
 import pytest
 
 from hybridflume.case.schema import validate_case
+from hybridflume.waves.dispersion import group_velocity_ratio, wavenumber
 
 
 def tank_case(depth=0.3, length=1.0, dp=0.015, tmax=2.0, **numerics):
@@ -31,28 +35,68 @@ def case_from():
     return validate_case
 
 
-def wave1_case(dp=0.04, tmax=16.0, length=15.5, damping_x0=11.0, order=2, ramp_time=4.0,
-               **numerics):
-    """Seed appendix D Wave #1 (Altomare et al. 2017, Tables 1-2): regular H = 0.15 m, T = 2 s on
-    d = 0.66 m, piston face at x = 0, gauges WG1-3 at x = 6.0, 6.5, 7.1 m and VG at x = 6.5 m,
-    0.4 m above the bed, a damping zone from x0 to the end wall (11 to 15.5 m in the paper).
+@dataclass(frozen=True)
+class PaperWave:
+    """A regular wave of seed appendix D (Altomare et al. 2017, Tables 1-2) in its tank: a piston
+    face at x = 0, gauges WG1-3 and VG, a damping zone from damping_x0 to the end wall."""
+
+    height: float
+    period: float
+    depth: float
+    gauges: tuple[float, float, float]
+    velocity_gauge: tuple[float, float]  # (x, z) [m]
+    length: float
+    damping_x0: float
+    ramp_time: float
+
+    @property
+    def developed_from(self) -> float:
+        """A time [s] after which the whole ramped wave front has passed WG3: the ramp, the
+        travel to WG3 at the group velocity and one period for the front's tail."""
+        k = wavenumber(2 * np.pi / self.period, self.depth)
+        cg = 2 * np.pi / self.period / k * group_velocity_ratio(k * self.depth)
+        return float(self.period * np.ceil((self.ramp_time + self.gauges[2] / cg) / self.period
+                                           + 1.0))
+
+
+# Wave #1: the paper's gauges (Table 2), VG 0.4 m above the bed, damping 11-15.5 m (section 4.2).
+WAVE1 = PaperWave(0.15, 2.0, 0.66, (6.0, 6.5, 7.1), (6.5, -0.26), 15.5, 11.0, 4.0)
+# Wave #2: damping 26-36.5 m (section 4.2). The seed's copy of Table 2 lost the Wave #2 column, so
+# the gauges are Wave #1's scaled by the wavelength (10.22 / 4.52 m, the same Mansard & Funke
+# spacing in wavelengths) and VG at the same fraction of the depth above the bed.
+WAVE2 = PaperWave(0.10, 3.0, 1.5, (13.6, 14.7, 16.0), (14.7, -0.59), 36.5, 26.0, 6.0)
+
+
+def paper_wave_case(wave: PaperWave, dp: float, tmax: float, length: float | None = None,
+                    damping_x0: float | None = None, order: int = 2,
+                    ramp_time: float | None = None, **numerics) -> dict:
+    """The case of one :class:`PaperWave` (Madsen's 2nd-order paddle unless order = 1).
     No artificial viscosity between fluid and bed (viscoboundfactor = 0): at these resolutions
     it acts as a bed boundary layer centimetres thick that damps the waves (measured: 5-7 %
-    lower heights at 6-7 m for H/dp = 3.75)."""
+    lower heights at 6-7 m for Wave #1 at H/dp = 3.75)."""
+    length = wave.length if length is None else length
+    damping_x0 = wave.damping_x0 if damping_x0 is None else damping_x0
     numerics.setdefault("viscoboundfactor", 0.0)
     gauges = [{"name": f"wg{i + 1}", "kind": "elevation", "x": x}
-              for i, x in enumerate((6.0, 6.5, 7.1))]
-    gauges.append({"name": "vg", "kind": "velocity", "x": 6.5, "z": -0.26})
+              for i, x in enumerate(wave.gauges)]
+    gauges.append({"name": "vg", "kind": "velocity", "x": wave.velocity_gauge[0],
+                   "z": wave.velocity_gauge[1]})
     return {
         "numerics": {"dp": dp, "tmax": tmax, **numerics},
         "output": {"gauge_interval": 0.02},
-        "domain": {"bathymetry": [[-0.6, -0.66], [length, -0.66]], "x_min": -0.6,
+        "domain": {"bathymetry": [[-0.6, -wave.depth], [length, -wave.depth]], "x_min": -0.6,
                    "x_max": length, "z_top": 0.4},
-        "wavemaker": {"type": "regular", "x": 0.0, "height": 0.15, "period": 2.0,
-                      "order": order, "ramp_time": ramp_time},
+        "wavemaker": {"type": "regular", "x": 0.0, "height": wave.height,
+                      "period": wave.period, "order": order,
+                      "ramp_time": wave.ramp_time if ramp_time is None else ramp_time},
         "damping": [{"x0": damping_x0, "length": length - damping_x0}] if damping_x0 else [],
         "gauges": gauges,
     }
+
+
+def wave1_case(dp=0.04, tmax=16.0, **options) -> dict:
+    """Seed appendix D Wave #1: regular H = 0.15 m, T = 2 s on d = 0.66 m (see paper_wave_case)."""
+    return paper_wave_case(WAVE1, dp, tmax, **options)
 
 
 def small_dike_case(tmax=6.0):

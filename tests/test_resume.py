@@ -94,3 +94,36 @@ def test_resume_of_a_folder_that_is_no_run_says_why(tmp_path):
 def test_resume_without_checkpoint_says_why(tmp_path):
     prepare_run_dir(validate_case(dam_break_case()), tmp_path)
     assert "no checkpoint to resume from" in _resume_message(tmp_path)
+
+
+def test_run_in_pieces_equals_one_run(tmp_path):
+    from hybridflume.sph.run import SPHRun
+
+    data = dam_break_case(a=0.1, n=10, tmax=0.05)
+    data["output"] = {"snapshot_interval": 0.05, "gauge_interval": 0.002}
+    data["gauges"] = [{"name": "wall", "kind": "force", "structure": "tank"}]
+    case = validate_case(data)
+    SPHRun(case, tmp_path / "whole").run()
+    pieces = SPHRun(case, tmp_path / "pieces")
+    while pieces.model.time < 0.05:
+        summary = pieces.run(max_steps=40)
+    assert summary.steps == load_checkpoint(tmp_path / "whole")["nstep"]
+    with xr.open_dataset(tmp_path / "whole" / "gauges.nc") as a, \
+            xr.open_dataset(tmp_path / "pieces" / "gauges.nc") as b:
+        assert a.sizes["time"] == b.sizes["time"] > 20
+        np.testing.assert_array_equal(a["wall_fx"].values, b["wall_fx"].values)
+
+
+def test_checkpoint_without_correction_matrix_loads_and_a_broken_one_says_why():
+    from hybridflume.sph import SPHModel
+
+    model = SPHModel(validate_case(dam_break_case(a=0.1, n=10, tmax=0.05)))
+    model.advance_to(0.01)
+    state = model.state()
+    old = {k: v for k, v in state.items() if k not in ("bxx", "bxz", "bzz")}
+    model.restore(old)  # as written before the gradient correction: B = I
+    a = model.engine.arrays()
+    assert np.all(a["bxx"] == 1.0) and np.all(a["bxz"] == 0.0) and np.all(a["bzz"] == 1.0)
+    del state["vx"]
+    with pytest.raises(ValueError, match=r"lacks the particle arrays \['vx'\]"):
+        model.restore(state)

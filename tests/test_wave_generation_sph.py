@@ -22,11 +22,9 @@ from hybridflume.sph import SPHModel
 from hybridflume.sph.gauges import GaugeSet
 from hybridflume.waves.stokes import StokesWave
 
-from conftest import wave1_case
+from conftest import WAVE1, PaperWave, wave1_case
 
-H, T, DEPTH = 0.15, 2.0, 0.66
-GAUGE_X = (6.0, 6.5, 7.1)
-VG = (6.5, -0.26)
+H = WAVE1.height
 SAMPLE = 0.02
 
 
@@ -47,7 +45,8 @@ def run_gauges(case) -> tuple[np.ndarray, dict[str, np.ndarray], float]:
     return np.array(times), {v.name: values[:, i] for i, v in enumerate(gauges.variables)}, wall
 
 
-def wave1_report(t, series, window: tuple[float, float], theory=None) -> dict:
+def wave_report(t, series, window: tuple[float, float], wave: PaperWave = WAVE1,
+                theory=None) -> dict:
     """Heights, Taylor statistics against a wave theory (Stokes 2nd order unless `theory`, an
     object with eta(x, t) and velocity(x, z, t)), and Kr over a window of whole periods.
 
@@ -57,34 +56,37 @@ def wave1_report(t, series, window: tuple[float, float], theory=None) -> dict:
     # sample time.
     grid = np.arange(window[0], window[1], SAMPLE)
     at = {name: np.interp(grid, t, s) for name, s in series.items()}
-    wave = theory if theory is not None else StokesWave(H, T, DEPTH)
+    if theory is None:
+        theory = StokesWave(wave.height, wave.period, wave.depth)
     report = {}
-    for i, x in enumerate(GAUGE_X):
+    for i, x in enumerate(wave.gauges):
         eta = at[f"wg{i + 1}_eta"]
         heights, _ = individual_waves(grid, eta)
-        ts = taylor_statistics(eta, wave.eta(x, grid))
+        ts = taylor_statistics(eta, theory.eta(x, grid))
         report[f"wg{i + 1}"] = {"H": float(np.mean(heights)), "taylor": ts}
-    u, w = wave.velocity(VG[0], VG[1], grid)
+    u, w = theory.velocity(*wave.velocity_gauge, grid)
     report["vg_u"] = taylor_statistics(at["vg_u"], u)
     report["vg_w"] = taylor_statistics(at["vg_w"], w)
     eta = np.array([at[f"wg{i + 1}_eta"] for i in range(3)])
-    ds = reflection_analysis(eta, GAUGE_X, 1 / SAMPLE, DEPTH, fmin=0.8 / T, fmax=1.2 / T)
+    ds = reflection_analysis(eta, wave.gauges, 1 / SAMPLE, wave.depth, fmin=0.8 / wave.period,
+                             fmax=1.2 / wave.period)
     report["Kr"] = ds.attrs["Kr"]
     report["H_incident"] = ds.attrs["Hm0_incident"] / np.sqrt(2)  # a sine: Hm0 = sqrt(2) H
     return report
 
 
 class StreamFunctionWave:
-    """The fully nonlinear wave of Wave #1's H and T (Rienecker & Fenton 1981, through raschii,
-    N = 20) in the paddle's phase (crest at x = 0 at t = 0, as StokesWave). At H/d = 0.23 and
-    Ursell 10.7 it is 2.0 % longer than linear theory (L = 4.61 m against 4.52 m), so its phase
-    at WG2 is 0.18 rad behind Stokes 2nd order's, and the SPH wave follows it."""
+    """The fully nonlinear wave of a PaperWave's H and T (Rienecker & Fenton 1981, through
+    raschii, N = 20) in the paddle's phase (crest at x = 0 at t = 0, as StokesWave). For Wave #1
+    (H/d = 0.23, Ursell 10.7) it is 2.0 % longer than linear theory (L = 4.61 m against 4.52 m),
+    so its phase at WG2 is 0.18 rad behind Stokes 2nd order's, and the SPH wave follows it."""
 
-    def __init__(self, height: float = H, depth: float = DEPTH, period: float = T):
+    def __init__(self, wave: PaperWave = WAVE1):
         import raschii
 
-        self.depth = depth
-        self.wave = raschii.FentonWave(height=height, depth=depth, period=period, N=20)
+        self.depth = wave.depth
+        self.wave = raschii.FentonWave(height=wave.height, depth=wave.depth,
+                                       period=wave.period, N=20)
 
     def eta(self, x, t):
         return self.wave.surface_elevation(x, t, include_depth=False)
@@ -94,11 +96,12 @@ class StreamFunctionWave:
         return uw[..., 0], uw[..., 1]
 
 
-def first_harmonic(t, records, window) -> tuple[np.ndarray, np.ndarray]:
+def first_harmonic(t, records, window, period: float = WAVE1.period
+                   ) -> tuple[np.ndarray, np.ndarray]:
     """Amplitude and phase of the first harmonic of each record, least squares with the mean and
     the second harmonic over a window of whole periods."""
     grid = np.arange(*window, SAMPLE)
-    w = 2 * np.pi / T
+    w = 2 * np.pi / period
     basis = np.column_stack([np.cos(w * grid), np.sin(w * grid), np.ones_like(grid),
                              np.cos(2 * w * grid), np.sin(2 * w * grid)])
     coef = np.array([np.linalg.lstsq(basis, np.interp(grid, t, r), rcond=None)[0]
@@ -123,7 +126,7 @@ def test_wave1_generation_phase_and_damping_reflection():
     # (R >= 0.97, E'n <= 0.25, std_n >= 0.85) for elevation and velocity, here against the fully
     # nonlinear wave of H and T, whose wavelength the SPH wave has (Stokes 2nd order's linear
     # wavelength puts it 0.2 rad out of phase at WG2: R 0.96 against it).
-    report = wave1_report(t, series, window, theory=StreamFunctionWave())
+    report = wave_report(t, series, window, theory=StreamFunctionWave())
     for name in ("wg1", "wg2", "wg3", "vg_u", "vg_w"):
         ts = report[name]["taylor"] if name.startswith("wg") else report[name]
         assert ts.correlation >= 0.97 and ts.normalised_crmsd <= 0.25, (name, ts)

@@ -115,6 +115,25 @@ def test_irregular_paddle_velocity_matches_displacement():
     np.testing.assert_allclose(paddle.velocity(t), fd, atol=1e-6)
 
 
+def test_irregular_paddle_target_elevation_travels_at_the_group_velocity():
+    comps = discretise(Spectrum(0.1, 2.0), 32, "uneven", seed=1)
+    paddle = IrregularPaddle(comps, 0.66, ramp_time=3.0)
+    t = np.linspace(0.0, 30.0, 3001)
+    np.testing.assert_allclose(paddle.elevation(0.0, t), ramp(t, 3.0)[0] * comps.eta(t),
+                               atol=1e-12)
+    # One component: silent until x / cg, cg = dw/dk from the dispersion relation itself.
+    f, x = 0.8, 12.0
+    one = IrregularPaddle(Components(np.array([f]), np.array([0.01]), np.array([0.05]),
+                                     np.array([0.3])), 0.66, ramp_time=3.0)
+    w = 2 * np.pi * f
+    cg = 2e-6 / (wavenumber(w + 1e-6, 0.66) - wavenumber(w - 1e-6, 0.66))
+    eta = one.elevation(x, t)
+    assert t[np.argmax(eta != 0.0)] == pytest.approx(x / cg, abs=0.011)
+    late = t > x / cg + 3.0
+    np.testing.assert_allclose(eta[late], 0.05 * np.cos(w * t[late] - wavenumber(w, 0.66) * x
+                                                         + 0.3), atol=1e-12)
+
+
 def test_goring_solitary_paddle_travels_its_stroke():
     paddle = SolitaryPaddle(height=0.1, depth=0.5)
     t = np.linspace(0.0, paddle.duration, 400)

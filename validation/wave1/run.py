@@ -1,20 +1,25 @@
 """Seed appendix D Wave #1 in SPH (Altomare et al. 2017): regular and irregular generation.
 
     python validation/wave1/run.py regular DP [TMAX] [key=value ...]   # [numerics] overrides
-    python validation/wave1/run.py irregular DP ORDER    # JONSWAP Hm0, Tp, long waves
+    python validation/wave1/run.py irregular DP ORDER [TMAX]   # JONSWAP Hm0, Tp, long waves
 
 regular: H = 0.15 m, T = 2 s, d = 0.66 m, damping zone 11-15.5 m (the paper's tank); prints the
 wave height at WG1-3 and at gauges along the tank (the decay per wavelength), Taylor statistics
-against Stokes 2nd order at WG1-3 and VG over the last whole periods, and the damping zone's
-reflection coefficient (Mansard & Funke over WG1-3).
+against Stokes 2nd order and the stream-function wave at WG1-3 and VG over the last whole
+periods, and the damping zone's reflection coefficient (Mansard & Funke over WG1-3).
+`validation/wave2/run.py` runs Wave #2 through the same `regular`.
 
 irregular: JONSWAP Hm0 = 0.15 m, Tp = 2 s, gamma 3.3, 64 components (energy_stretched, seed 1)
-in a 30 m tank with a damping zone from 26 m; the window ends before the first free long wave
-from the paddle returns to the gauges from the end wall. Prints Hm0 and Tp at WG2 against the
-target, and the low-frequency (f < fp/2) elevation against Hasselmann's bound long wave:
-its variance and the variance of the difference (the free long waves), for order 1 and 2.
-Regular runs go into runs/ next to this script (gauges in NetCDF, checkpoints): running the same
-command again continues a killed run. Irregular records are saved as .npz. Neither is committed.
+in a 30 m tank with a damping zone from 26 m, to TMAX (default 40 s). Prints Hm0 and Tp at WG1-3
+from 8 s to TMAX, against the nominal values and against the paddle's target series at the gauge
+over the same window (a finite record of a random sea does not hold Hm0 = 0.15 m), the energy
+ratio measured / target in frequency bands, and the low-frequency (f < fp/2) elevation against
+Hasselmann's bound long wave over the window before the first free long wave from the paddle
+returns from the end wall: its variance and the variance of the difference (the free long
+waves), for order 1 and 2.
+
+Runs go into runs/ next to this script (gauges in NetCDF, checkpoints): running the same command
+again continues a killed run. They are not committed.
 """
 
 from __future__ import annotations
@@ -32,24 +37,28 @@ from hybridflume.analysis.zero_crossing import individual_waves  # noqa: E402
 from hybridflume.case.schema import validate_case  # noqa: E402
 from hybridflume.io.checkpoint import CHECKPOINT  # noqa: E402
 from hybridflume.io.rundir import GAUGES  # noqa: E402
-from hybridflume.sph import SPHModel  # noqa: E402
 from hybridflume.sph.run import SPHRun  # noqa: E402
+from hybridflume.sph.wavemaker import make_paddle  # noqa: E402
 from hybridflume.waves.bound import bound_long_wave  # noqa: E402
-from hybridflume.waves.dispersion import G, wavelength  # noqa: E402
+from hybridflume.waves.dispersion import G, wavelength, wavenumber  # noqa: E402
+from hybridflume.waves.paddle import (  # noqa: E402
+    IrregularPaddle,
+    biesel_height_to_stroke,
+    subharmonic_stroke,
+)
+from hybridflume.waves.spectra import Components  # noqa: E402
 from test_wave_generation_sph import (  # noqa: E402
-    DEPTH,
     SAMPLE,
     StreamFunctionWave,
     first_harmonic,
-    run_gauges,
-    wave1_report,
+    wave_report,
 )
 
-from conftest import wave1_case  # noqa: E402
+from conftest import WAVE1, PaperWave, paper_wave_case, wave1_case  # noqa: E402
 
 ALONG = (1.0, 2.0, 3.0, 4.0, 5.0, 8.0, 9.0, 10.0)
-PERIOD = 2.0
-
+SEA_BANDS = (0.25, 0.4, 0.55, 0.75, 1.0, 1.5)  # [Hz]; fp = 0.5 Hz
+LONG_WAVE_CUTOFF = 0.25  # [Hz], fp / 2
 
 
 def run_resumable(case, run_dir: Path) -> tuple[np.ndarray, dict[str, np.ndarray], float]:
@@ -62,41 +71,56 @@ def run_resumable(case, run_dir: Path) -> tuple[np.ndarray, dict[str, np.ndarray
         return ds["time"].values, {v: ds[v].values for v in ds.data_vars}, summary.wall_seconds
 
 
-def first_harmonic_decay(t, series, window, xs) -> tuple[np.ndarray, float, float]:
+def first_harmonic_decay(t, series, window, xs, wave: PaperWave
+                         ) -> tuple[np.ndarray, float, float]:
     """First-harmonic amplitude at each x, its exponential decay per wavelength [-] along the
     tank, and the slope of its phase against the linear wavenumber [-]."""
-    amplitude, phase = first_harmonic(t, [series[name] for name in xs.values()], window)
+    amplitude, phase = first_harmonic(t, [series[name] for name in xs.values()], window,
+                                      wave.period)
     x = np.array(list(xs))
-    length = wavelength(PERIOD, DEPTH)
+    length = wavelength(wave.period, wave.depth)
     decay = 1.0 - np.exp(np.polyfit(x, np.log(amplitude), 1)[0] * length)
     k_slope = np.polyfit(x, np.unwrap(phase), 1)[0]
     return amplitude, decay, k_slope * length / (2 * np.pi) - 1.0
 
 
-def regular(dp: float, tmax: float, **numerics) -> None:
-    data = wave1_case(dp=dp, tmax=tmax, **numerics)
-    data["gauges"] += [{"name": f"x{x:g}", "kind": "elevation", "x": x} for x in ALONG]
+def overrides_from(words: list[str]) -> dict:
+    """[numerics] overrides from key=value words (a number, or a word as pressure_gradient=kgc)."""
+    overrides = {}
+    for key, value in (word.split("=") for word in words):
+        try:
+            overrides[key] = float(value)
+        except ValueError:
+            overrides[key] = value
+    return overrides
+
+
+def regular(wave: PaperWave, dp: float, tmax: float, runs: Path, along: tuple[float, ...],
+            **numerics) -> None:
+    """Run (or continue) one regular PaperWave at dp and print its report."""
+    data = paper_wave_case(wave, dp=dp, tmax=tmax, **numerics)
+    data["gauges"] += [{"name": f"x{x:g}", "kind": "elevation", "x": x} for x in along]
     data["output"]["snapshot_interval"] = tmax  # the gauges are what is analysed
     name = "_".join([f"regular_dp{dp:g}"] + [f"{k}{v:g}" if isinstance(v, float) else f"{k}{v}"
                                              for k, v in sorted(numerics.items())])
-    t, series, wall = run_resumable(validate_case(data), HERE / "runs" / name)
-    periods = int((tmax - 10.0) // 2.0)
-    window = (tmax - 2.0 * periods, tmax)
-    report = wave1_report(t, series, window)
-    print(f"Wave #1 regular, dp = {dp:g} m (H/dp = {0.15 / dp:.1f}) {numerics}, window {window} s"
-          f", {wall:.0f} s wall")
+    t, series, wall = run_resumable(validate_case(data), runs / name)
+    periods = int((tmax - wave.developed_from) // wave.period)
+    window = (tmax - wave.period * periods, tmax)
+    report = wave_report(t, series, window, wave)
+    print(f"H = {wave.height:g} m, T = {wave.period:g} s, d = {wave.depth:g} m: dp = {dp:g} m "
+          f"(H/dp = {wave.height / dp:.1f}) {numerics}, window {window} s, {wall:.0f} s wall")
     for i in range(3):
         r = report[f"wg{i + 1}"]
         ts = r["taylor"]
-        print(f"  WG{i + 1}: H = {r['H']:.4f} m ({100 * (r['H'] / 0.15 - 1):+.1f} %), R = "
-              f"{ts.correlation:.3f}, E'n = {ts.normalised_crmsd:.3f}, std_n = "
+        print(f"  WG{i + 1}: H = {r['H']:.4f} m ({100 * (r['H'] / wave.height - 1):+.1f} %), "
+              f"R = {ts.correlation:.3f}, E'n = {ts.normalised_crmsd:.3f}, std_n = "
               f"{ts.normalised_std:.3f}")
     for name in ("vg_u", "vg_w"):
         ts = report[name]
         print(f"  {name}: R = {ts.correlation:.3f}, E'n = {ts.normalised_crmsd:.3f}, std_n = "
               f"{ts.normalised_std:.3f}")
     print(f"  Kr = {report['Kr']:.3f}, incident H = {report['H_incident']:.4f} m")
-    nonlinear = wave1_report(t, series, window, theory=StreamFunctionWave())
+    nonlinear = wave_report(t, series, window, wave, theory=StreamFunctionWave(wave))
     print("  against the stream-function wave (R / E'n / std_n): " + ", ".join(
         f"{name.upper()} {ts.correlation:.3f} / {ts.normalised_crmsd:.3f} / "
         f"{ts.normalised_std:.3f}" for name, ts in
@@ -104,55 +128,107 @@ def regular(dp: float, tmax: float, **numerics) -> None:
         + [("vg_u", nonlinear["vg_u"]), ("vg_w", nonlinear["vg_w"])]))
     grid = np.arange(*window, SAMPLE)
     heights = []
-    for x in ALONG:
+    for x in along:
         h, _ = individual_waves(grid, np.interp(grid, t, series[f"x{x:g}_eta"]))
         heights.append(h.mean())
     print("  H along the tank: " + ", ".join(f"x = {x:g}: {h:.4f}" for x, h in
-                                             zip(ALONG, heights, strict=True)))
-    xs = dict(sorted({**{x: f"x{x:g}_eta" for x in ALONG},
-                      **{x: f"wg{i + 1}_eta" for i, x in enumerate((6.0, 6.5, 7.1))}}.items()))
-    amplitude, decay, k_error = first_harmonic_decay(t, series, window, xs)
+                                             zip(along, heights, strict=True)))
+    xs = dict(sorted({**{x: f"x{x:g}_eta" for x in along},
+                      **{x: f"wg{i + 1}_eta" for i, x in enumerate(wave.gauges)}}.items()))
+    amplitude, decay, k_error = first_harmonic_decay(t, series, window, xs, wave)
     print("  first harmonic [mm]: " + ", ".join(f"x = {x:g}: {1000 * a:.1f}" for x, a in
                                               zip(xs, amplitude, strict=True)))
     print(f"  first harmonic decay {100 * decay:.1f} % per wavelength; wavenumber "
           f"{100 * k_error:+.1f} % against linear theory")
 
 
-def irregular(dp: float, order: int, tmax: float = 22.0) -> None:
+def band_energy(eta: np.ndarray, edges=SEA_BANDS) -> np.ndarray:
+    """Periodogram energy of a record in each frequency band [m^2 s]."""
+    f = np.fft.rfftfreq(len(eta), SAMPLE)
+    power = np.abs(np.fft.rfft(eta - eta.mean())) ** 2
+    return np.array([power[(f >= lo) & (f < hi)].sum() for lo, hi in
+                     zip(edges[:-1], edges[1:], strict=True)])
+
+
+def irregular_case(dp: float, order: int, tmax: float):
     data = wave1_case(dp=dp, tmax=tmax, length=30.0, damping_x0=26.0)
     data["wavemaker"] = {"type": "irregular", "x": 0.0, "hm0": 0.15, "tp": 2.0, "gamma": 3.3,
                          "components": 64, "discretisation": "energy_stretched", "seed": 1,
                          "order": order, "ramp_time": 2.0}
-    case = validate_case(data)
-    t, series, wall = run_gauges(case)
-    np.savez(HERE / f"irregular_dp{dp:g}_order{order}.npz", t=t, **series)
+    data["output"]["snapshot_interval"] = tmax
+    return validate_case(data)
+
+
+def irregular(dp: float, order: int, tmax: float = 40.0) -> None:
+    case = irregular_case(dp, order, tmax)
+    t, series, wall = run_resumable(case, HERE / "runs" / f"irregular_dp{dp:g}_order{order}_"
+                                                          f"t{tmax:g}")
+    print(f"irregular Wave #1, order {order}, dp = {dp:g} m, {wall:.0f} s wall")
+    irregular_report(case, t, series)
+
+
+def irregular_report(case, t: np.ndarray, series: dict[str, np.ndarray]) -> None:
+    """Hm0, Tp and band energies at WG1-3 against the target series; long waves at WG2."""
+    paddle = make_paddle(case)
+    tmax = case.numerics.tmax
+    sea = np.arange(8.0, tmax, SAMPLE)
+    measured_bands, target_bands = 0.0, 0.0
+    for i, x in enumerate(WAVE1.gauges):
+        eta = np.interp(sea, t, series[f"wg{i + 1}_eta"])
+        target = paddle.elevation(x, sea)
+        p, q = (spectral_parameters(variance_spectrum(e, 1 / SAMPLE, method="periodogram"),
+                                    fmin=0.25, fmax=1.5) for e in (eta, target))
+        print(f"  WG{i + 1}, {sea[0]:.0f}-{tmax:g} s: Hm0 = {p.hm0:.4f} m "
+              f"({100 * (p.hm0 / 0.15 - 1):+.1f} % of 0.15 m; target series {q.hm0:.4f} m: "
+              f"{100 * (p.hm0 / q.hm0 - 1):+.1f} %), "
+              f"Tp = {p.tp_smoothed:.2f} s (target series {q.tp_smoothed:.2f} s)")
+        measured_bands = measured_bands + band_energy(eta)
+        target_bands = target_bands + band_energy(target)
+    print("  energy measured / target series, WG1-3 together: " + ", ".join(
+        f"{lo:g}-{hi:g} Hz {m / tb:.3f} ({100 * tb / target_bands.sum():.0f} % of the energy)"
+        for lo, hi, m, tb in zip(SEA_BANDS[:-1], SEA_BANDS[1:], measured_bands, target_bands,
+                                 strict=True)))
     # First free long wave back from the end wall at WG2: (30 + 30 - 6.5) / sqrt(g d).
-    window = (8.0, min(tmax, (60.0 - 6.5) / np.sqrt(G * 0.66)))
+    window = (8.0, min(tmax, (60.0 - 6.5) / np.sqrt(G * WAVE1.depth)))
     grid = np.arange(*window, SAMPLE)
-    eta = np.interp(grid, t, series["wg2_eta"])
-    s = variance_spectrum(eta, 1 / SAMPLE, method="periodogram")
-    p = spectral_parameters(s, fmin=0.25, fmax=1.5)
-    paddle = SPHModel(case).paddle
-    bound = bound_long_wave(paddle.components, 0.66, grid, x=6.5,
-                            min_frequency=paddle.min_difference_frequency)
+    # The linear sea is known at the gauge: taking it out before the low-pass leaves far less
+    # of the 0.35-0.8 Hz sea to leak into the 3-4 bins below 0.25 Hz of a 13 s record.
+    low = low_pass(np.interp(grid, t, series["wg2_eta"]) - paddle.elevation(6.5, grid))
+    expected = {"bound": low_pass(bound_long_wave(
+        paddle.components, WAVE1.depth, grid, x=6.5,
+        min_frequency=paddle.min_difference_frequency))}
+    # A first-order paddle also radiates the free long wave that the 2nd-order correction cancels.
+    expected["bound + parasitic"] = expected["bound"] + low_pass(parasitic_long_wave(paddle, 6.5,
+                                                                                     grid))
+    print(f"  long waves at WG2 (f < {LONG_WAVE_CUTOFF:g} Hz, measured less the linear sea), "
+          f"{window[0]:.1f}-{window[1]:.1f} s: std {1000 * low.std():.2f} mm; " + "; ".join(
+              f"{name}: std {1000 * e.std():.2f} mm, R {np.corrcoef(low, e)[0, 1]:.2f}, std of "
+              f"the difference {1000 * (low - e).std():.2f} mm" for name, e in expected.items()))
+
+
+def low_pass(eta: np.ndarray, cutoff: float = LONG_WAVE_CUTOFF) -> np.ndarray:
+    """The record's Fourier components below cutoff [Hz] (mean removed)."""
     spectrum = np.fft.rfft(eta - eta.mean())
-    spectrum[np.fft.rfftfreq(len(eta), SAMPLE) > 0.25] = 0.0
-    low = np.fft.irfft(spectrum, len(eta))
-    print(f"irregular order {order}, dp = {dp:g}, window {window[0]:.1f}-{window[1]:.1f} s, "
-          f"{wall:.0f} s wall: Hm0 = {p.hm0:.4f} m (target 0.15), Tp = {p.tp_smoothed:.2f} s; "
-          f"long waves: var(low) = {low.var():.3e}, var(bound) = {bound.var():.3e}, "
-          f"var(low - bound) = {(low - bound).var():.3e} m^2")
+    spectrum[np.fft.rfftfreq(len(eta), SAMPLE) > cutoff] = 0.0
+    return np.fft.irfft(spectrum, len(eta))
+
+
+def parasitic_long_wave(paddle: IrregularPaddle, x: float, t) -> np.ndarray:
+    """The free long wave at x of a first-order paddle: minus the wave that the sub-harmonic
+    stroke X2 = sum A sin(dw t + p) (waves.paddle.subharmonic_stroke) radiates as a piston
+    motion of its own, Biesel's eta = m1 A cos(dw t - k x + p) per pair (seed appendix D
+    eq. 6); with it, the 2nd-order paddle radiates none (Barthel et al. 1983)."""
+    stroke, omega, phase = subharmonic_stroke(paddle.components, paddle.depth, paddle.g,
+                                              paddle.min_difference_frequency)
+    m1 = biesel_height_to_stroke(wavenumber(omega, paddle.depth, paddle.g) * paddle.depth)
+    pairs = Components(omega / (2 * np.pi), np.zeros_like(omega), m1 * stroke, phase)
+    return -IrregularPaddle(pairs, paddle.depth, paddle.ramp_time, g=paddle.g).elevation(x, t)
 
 
 if __name__ == "__main__":
     kind, dp = sys.argv[1], float(sys.argv[2])
     if kind == "regular":
-        overrides = {}
-        for key, value in (arg.split("=") for arg in sys.argv[4:]):
-            try:
-                overrides[key] = float(value)
-            except ValueError:  # a word, as pressure_gradient=standard
-                overrides[key] = value
-        regular(dp, float(sys.argv[3]) if len(sys.argv) > 3 else 16.0, **overrides)
+        regular(WAVE1, dp, float(sys.argv[3]) if len(sys.argv) > 3 else 16.0, HERE / "runs",
+                ALONG, **overrides_from(sys.argv[4:]))
     else:
-        irregular(dp, int(sys.argv[3]))
+        irregular(dp, int(sys.argv[3]), *(float(a) for a in sys.argv[4:5]))

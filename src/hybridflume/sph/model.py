@@ -131,7 +131,13 @@ class SPHModel:
 
     def restore(self, state: dict) -> None:
         """Continue from a :meth:`state`; the engine is rebuilt from the stored arrays."""
-        # Checkpoints written before the gradient correction lack its matrix (the identity).
+        # Checkpoints written before the gradient correction lack its matrix: the engine then
+        # starts from the identity. Any other missing array is a broken checkpoint.
+        optional = ("bxx", "bxz", "bzz")
+        missing = [k for k in STATE_KEYS if k not in state and k not in optional]
+        if missing:
+            raise ValueError(f"checkpoint lacks the particle arrays {missing}: it is not one "
+                             "that hybridflume wrote; start the run again without --resume")
         arrays = {k: np.ascontiguousarray(state[k]) for k in STATE_KEYS if k in state}
         self.engine = self._make_engine(arrays)
         self.engine.time = float(state["time"])

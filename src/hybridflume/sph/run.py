@@ -53,20 +53,17 @@ class SPHRun:
         self.snapshot_times: list[float] = []
         self.wall_before = 0.0
         self.steps_before = 0
-        record = 0
+        self.gauge_record = 0
         if resume:
             state = load_checkpoint(self.run_dir)
             self.model.restore(state)
-            record = int(state["gauge_record"])
+            self.gauge_record = int(state["gauge_record"])
             self.snapshot_times = list(np.atleast_1d(state["snapshot_times"]).astype(float))
             self.wall_before = float(state["wall_seconds"])
             self.steps_before = int(state["nstep"])
             self.log.info("resumed at t = %.6f s, step %d", self.model.time, self.steps_before)
         else:
             self._log_start()
-        attrs = {"title": case.title, "source": "hybridflume SPH",
-                 "case": str(self.run_dir / RESOLVED_CASE)}
-        self.writer = GaugeWriter(self.run_dir / GAUGES, self.gauges.variables, attrs, record)
 
     def _log_start(self) -> None:
         ps, p = self.model.particles, self.model.params
@@ -75,10 +72,15 @@ class SPHRun:
                       ps.n_boundary, self.case.numerics.dp, p.h, p.c0, self.model.engine.dt_next)
 
     def run(self, progress: Progress | None = None, max_steps: int | None = None) -> RunSummary:
-        """Step to tmax (or max_steps more steps); returns the run's cost summary."""
+        """Step to tmax (or max_steps more steps: call again to go on); returns the run's cost
+        summary. The gauge file is open only while this steps."""
         out = self.case.output
         tmax = self.case.numerics.tmax
         engine = self.model.engine
+        attrs = {"title": self.case.title, "source": "hybridflume SPH",
+                 "case": str(self.run_dir / RESOLVED_CASE)}
+        self.writer = GaugeWriter(self.run_dir / GAUGES, self.gauges.variables, attrs,
+                                  self.gauge_record)
         if self.writer.record == 0:
             self._sample()
             self._snapshot()
@@ -104,7 +106,11 @@ class SPHRun:
             if self.snapshot_times[-1] < self.model.time:
                 self._snapshot()
             self._checkpoint(wall)
-        return self._finish(wall)
+        self.gauge_record = self.writer.record
+        self.writer.close()
+        summary = self._finish(wall)
+        self.wall_before += wall
+        return summary
 
     def _sample(self) -> None:
         self.writer.append(self.model.time, self.gauges.sample(self.model.engine))
@@ -132,7 +138,6 @@ class SPHRun:
                       e.dt_clamped)
 
     def _finish(self, wall: float) -> RunSummary:
-        self.writer.close()
         e = self.model.engine
         types = e.arrays()["type"]
         total_wall = self.wall_before + wall

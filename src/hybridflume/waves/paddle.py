@@ -19,7 +19,7 @@ from functools import cached_property
 import numpy as np
 
 from .bound import bound_pairs
-from .dispersion import G, wavenumber
+from .dispersion import G, group_velocity_ratio, wavenumber
 from .spectra import Components, cosine_sum
 
 URSELL_LIMIT = 8 * np.pi**2 / 3
@@ -191,6 +191,20 @@ class IrregularPaddle:
         e, de = self._sum(t)
         r, dr = ramp(t, self.ramp_time)
         return r * de + dr * e
+
+    def elevation(self, x: float, t):
+        """The first-order target elevation at x [m] from the paddle (linear theory):
+        eta = sum a_i r(t - x / cg_i) cos(w_i t - k_i x + phi_i), each component started by the
+        paddle's ramp delayed by its group-velocity travel time, so a record that begins before
+        the slow short components arrive is compared with what can have arrived."""
+        t = np.asarray(t, dtype=float)
+        omega = 2 * np.pi * self.components.frequency
+        k = wavenumber(omega, self.depth, self.g)
+        arrival = x / (omega / k * group_velocity_ratio(k * self.depth))
+        started = ramp(t[..., None] - arrival, self.ramp_time)[0] * (t[..., None] >= arrival)
+        terms = self.components.amplitude * np.cos(omega * t[..., None] - k * x
+                                                   + self.components.phase)
+        return np.sum(started * terms, axis=-1)
 
 
 class SeriesPaddle:
