@@ -114,10 +114,11 @@ NEAR = (1.0, 2.0, 3.0)
 
 @pytest.mark.slow
 def test_wave1_generation_phase_and_damping_reflection():
-    data = wave1_case(dp=0.04, tmax=16.0)
+    # Two periods from when the ramped front has passed WG3 (WAVE1.developed_from = 10 s).
+    data = wave1_case(dp=0.04, tmax=14.0)
     data["gauges"] += [{"name": f"near{x:g}", "kind": "elevation", "x": x} for x in NEAR]
     t, series, _ = run_gauges(validate_case(data))
-    window = (12.0, 16.0)
+    window = (WAVE1.developed_from, 14.0)
     # Madsen's paddle makes a first harmonic of H/2 (its crest-to-trough height is then 3-5 %
     # above H at this Ursell number: the third-order part 2nd-order theory leaves out).
     amplitude, _ = first_harmonic(t, [series[f"near{x:g}_eta"] for x in NEAR], window)

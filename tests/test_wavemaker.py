@@ -110,16 +110,26 @@ def test_check_prints_the_wave_and_its_warnings(tmp_path):
     text = " ".join(result.output.split())
     assert "L = 4.524 m" in text and "kd = 0.917" in text and "Ursell" in text
     assert "(Miche)" in text and "damping zone" in text and "paddle stroke" in text
-    # WG3 at 7.1 m is 1.57 wavelengths from the paddle: 1 - 0.98^1.57 = 3 % expected.
-    assert "SPH height loss" in text and "1.6 L" in text and "about 3%" in text
+    assert "SPH height loss" in text
 
 
-def test_check_warns_of_the_larger_height_loss_below_the_measured_coefh():
+def test_check_states_the_height_loss_measured_at_the_case_resolution():
     from hybridflume.case.schema import validate_case
     from hybridflume.sph.wavemaker import expected_height_loss
 
-    [(name, text)] = expected_height_loss(validate_case(wave1_case(dp=0.04, coefh=1.0)), 4.524)
-    assert name == "SPH height loss" and "coefh 1" in text and "use coefh >= 1.2" in text
+    def row(**options):
+        [(name, text)] = expected_height_loss(validate_case(wave1_case(**options)), 4.524)
+        assert name == "SPH height loss"
+        return " ".join(text.split())
+
+    # WG3 at 7.1 m is 1.57 wavelengths from the paddle: 1 - 0.98^1.57 = 3 % at H/dp 3.75.
+    text = row(dp=0.04)
+    assert "1.6 L" in text and "about 3%" in text and "H/dp = 3.75" in text
+    assert "H/dp = 7.5" in row(dp=0.02) and "about 0%" in row(dp=0.02)
+    assert "H/dp = 10" in row(dp=0.015) and "H/dp = 10" in row(dp=0.01)
+    assert "about 5%" in row(dp=0.04, pressure_gradient="standard")
+    assert "not measured below H/dp = 3.75" in row(dp=0.05) and "refine dp" in row(dp=0.05)
+    assert "coefh 1" in row(dp=0.04, coefh=1.0) and "use coefh >= 1.2" in row(dp=0.04, coefh=1.0)
 
 
 def test_series_paddle_file_is_found_relative_to_the_case(tmp_path):

@@ -96,10 +96,12 @@ def wave_summary(case: Case, excursion: tuple[float, float]
 
 
 # What the SPH flume does to a regular wave, measured on Wave #1 (kd 0.92, validation/wave1:
-# first-harmonic fits at 11 gauges from 1 to 10 m, coefh 1.2, alpha 0.01, dp 0.04 m). The wave
-# leaves the paddle as generated (1 m out its first harmonic is within 3 % of the fully nonlinear
-# wave's, Fenton's stream function), then loses this much height per wavelength:
-SPH_LOSS_PER_WAVELENGTH = {"kgc": 0.02, "standard": 0.035}
+# first-harmonic fits at 11 gauges from 1 to 10 m, coefh 1.2, alpha 0.01). The wave leaves the
+# paddle as generated (1 m out its first harmonic is within 3 % of the fully nonlinear wave's,
+# Fenton's stream function), then loses this much height per wavelength, as (H/dp, loss) from
+# the coarsest run up; a case gets the loss of the finest run not finer than itself:
+SPH_LOSS_PER_WAVELENGTH = {"kgc": ((3.75, 0.02), (7.5, 0.001), (10.0, 0.0)),
+                           "standard": ((3.75, 0.035),)}
 SPH_LOSS_COEFH = 1.2  # the one value measured since the 2026-12-13 neighbour-search fix
 
 
@@ -119,8 +121,19 @@ def expected_height_loss(case: Case, length: float) -> list[tuple[str, str]]:
     if coefh > SPH_LOSS_COEFH:
         return [("SPH height loss", f"not measured above coefh {SPH_LOSS_COEFH:g}")]
     gradient = case.numerics.pressure_gradient
-    loss = SPH_LOSS_PER_WAVELENGTH[gradient]
+    resolution = (w.height if w.type == "regular" else w.hm0) / case.numerics.dp
+    measured = SPH_LOSS_PER_WAVELENGTH[gradient]
+    coarsest = measured[0]
+    if resolution < coarsest[0] * (1 - 1e-6):
+        return [("SPH height loss", f"not measured below H/dp = {coarsest[0]:g}, where it is "
+                 f"{100 * coarsest[1]:g} % per wavelength with the {gradient} pressure gradient "
+                 f"(validation/wave1); at H/dp = {resolution:.1f} expect more: refine dp")]
+    at, loss = [m for m in measured if m[0] <= resolution * (1 + 1e-6)][-1]
     n = (max(xs) - w.x) / length
-    return [("SPH height loss", f"about {100 * loss:g} % per wavelength with the {gradient} "
-             f"pressure gradient (measured, validation/wave1): {n:.1f} L to the farthest gauge, so "
-             f"expect heights there about {1 - (1 - loss) ** n:.0%} below the target")]
+    row = (f"about {100 * loss:g} % per wavelength with the {gradient} pressure gradient "
+           f"(measured at H/dp = {at:g}, validation/wave1): {n:.1f} L to the farthest gauge, so "
+           f"expect heights there about {1 - (1 - loss) ** n:.0%} below the target")
+    if w.type == "irregular":
+        row += ("; components shorter than the peak's lose more (their viscous decay grows as "
+                "k^2)")
+    return [("SPH height loss", row)]
