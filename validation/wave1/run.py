@@ -159,12 +159,38 @@ def irregular_case(dp: float, order: int, tmax: float):
     return validate_case(data)
 
 
+def irregular_run_dir(dp: float, order: int, tmax: float) -> Path:
+    return HERE / "runs" / f"irregular_dp{dp:g}_order{order}_t{tmax:g}"
+
+
 def irregular(dp: float, order: int, tmax: float = 40.0) -> None:
     case = irregular_case(dp, order, tmax)
-    t, series, wall = run_resumable(case, HERE / "runs" / f"irregular_dp{dp:g}_order{order}_"
-                                                          f"t{tmax:g}")
+    t, series, wall = run_resumable(case, irregular_run_dir(dp, order, tmax))
     print(f"irregular Wave #1, order {order}, dp = {dp:g} m, {wall:.0f} s wall")
     irregular_report(case, t, series)
+    other = irregular_run_dir(dp, 3 - order, tmax)
+    if (other / GAUGES).exists():
+        with xr.open_dataset(other / GAUGES) as ds:
+            first, second = ((t, series), (ds["time"].values, ds)) if order == 1 else \
+                ((ds["time"].values, ds), (t, series))
+            compare_orders(irregular_case(dp, 1, tmax), first, second)
+
+
+def compare_orders(case, first, second) -> None:
+    """The long waves of the order-1 run less the order-2 run's, against the parasitic free long
+    wave the 2nd-order correction cancels: the sea of both runs is the same, so this difference
+    is the correction's effect alone."""
+    paddle = make_paddle(case)
+    grid = np.arange(8.0, (60.0 - 6.5) / np.sqrt(G * WAVE1.depth), SAMPLE)
+    for i, x in enumerate(WAVE1.gauges):
+        name = f"wg{i + 1}_eta"
+        diff = low_pass(np.interp(grid, first[0], first[1][name])
+                        - np.interp(grid, second[0], second[1][name]))
+        parasitic = low_pass(parasitic_long_wave(paddle, x, grid))
+        print(f"  WG{i + 1}, order 1 less order 2, f < {LONG_WAVE_CUTOFF:g} Hz: std "
+              f"{1000 * diff.std():.2f} mm; the parasitic wave: std {1000 * parasitic.std():.2f} "
+              f"mm, R {np.corrcoef(diff, parasitic)[0, 1]:.2f}, std of the difference "
+              f"{1000 * (diff - parasitic).std():.2f} mm")
 
 
 def irregular_report(case, t: np.ndarray, series: dict[str, np.ndarray]) -> None:
