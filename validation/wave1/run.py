@@ -59,6 +59,8 @@ from conftest import WAVE1, PaperWave, paper_wave_case, wave1_case  # noqa: E402
 ALONG = (1.0, 2.0, 3.0, 4.0, 5.0, 8.0, 9.0, 10.0)
 SEA_BANDS = (0.25, 0.4, 0.55, 0.75, 1.0, 1.5)  # [Hz]; fp = 0.5 Hz
 LONG_WAVE_CUTOFF = 0.25  # [Hz], fp / 2
+# When the first free long wave from the paddle is back at WG2 from the end wall at 30 m.
+LONG_WAVE_RETURN = (60.0 - 6.5) / np.sqrt(G * WAVE1.depth)  # [s]
 
 
 def run_resumable(case, run_dir: Path) -> tuple[np.ndarray, dict[str, np.ndarray], float]:
@@ -181,7 +183,7 @@ def compare_orders(case, first, second) -> None:
     wave the 2nd-order correction cancels: the sea of both runs is the same, so this difference
     is the correction's effect alone."""
     paddle = make_paddle(case)
-    grid = np.arange(8.0, (60.0 - 6.5) / np.sqrt(G * WAVE1.depth), SAMPLE)
+    grid = np.arange(8.0, LONG_WAVE_RETURN, SAMPLE)
     for i, x in enumerate(WAVE1.gauges):
         name = f"wg{i + 1}_eta"
         diff = low_pass(np.interp(grid, first[0], first[1][name])
@@ -214,8 +216,7 @@ def irregular_report(case, t: np.ndarray, series: dict[str, np.ndarray]) -> None
         f"{lo:g}-{hi:g} Hz {m / tb:.3f} ({100 * tb / target_bands.sum():.0f} % of the energy)"
         for lo, hi, m, tb in zip(SEA_BANDS[:-1], SEA_BANDS[1:], measured_bands, target_bands,
                                  strict=True)))
-    # First free long wave back from the end wall at WG2: (30 + 30 - 6.5) / sqrt(g d).
-    window = (8.0, min(tmax, (60.0 - 6.5) / np.sqrt(G * WAVE1.depth)))
+    window = (8.0, min(tmax, LONG_WAVE_RETURN))
     grid = np.arange(*window, SAMPLE)
     # The linear sea is known at the gauge: taking it out before the low-pass leaves far less
     # of the 0.35-0.8 Hz sea to leak into the 3-4 bins below 0.25 Hz of a 13 s record.
