@@ -13,10 +13,14 @@ irregular: JONSWAP Hm0 = 0.15 m, Tp = 2 s, gamma 3.3, 64 components (energy_stre
 in a 30 m tank with a damping zone from 26 m, to TMAX (default 40 s). Prints Hm0 and Tp at WG1-3
 from 8 s to TMAX, against the nominal values and against the paddle's target series at the gauge
 over the same window (a finite record of a random sea does not hold Hm0 = 0.15 m), the energy
-ratio measured / target in frequency bands, and the low-frequency (f < fp/2) elevation against
-Hasselmann's bound long wave over the window before the first free long wave from the paddle
-returns from the end wall: its variance and the variance of the difference (the free long
-waves), for order 1 and 2.
+ratio measured / target in frequency bands, and the low-frequency (f < fp/2) elevation at 2, 6.5
+and 10 m against Hasselmann's bound long wave and, for order 1, the bound wave plus the parasitic
+free long wave, over the window before the first free long wave from the paddle returns from
+the end wall. With both orders' runs present it compares their low-frequency variance (measured
+and predicted) and their difference against the parasitic wave. Near the paddle the parasitic
+wave is nearly in anti-phase with the bound wave, so there the order-1 run holds less
+low-frequency energy than the order-2 run; the two come into phase further along (predicted
+variance order 1 / order 2: 0.29 at 2 m, 1.12 at 6.5 m, 2.77 at 10 m in these windows).
 
 Runs go into runs/ next to this script (gauges in NetCDF, checkpoints): running the same command
 again continues a killed run. They are not committed.
@@ -59,8 +63,12 @@ from conftest import WAVE1, PaperWave, paper_wave_case, wave1_case  # noqa: E402
 ALONG = (1.0, 2.0, 3.0, 4.0, 5.0, 8.0, 9.0, 10.0)
 SEA_BANDS = (0.25, 0.4, 0.55, 0.75, 1.0, 1.5)  # [Hz]; fp = 0.5 Hz
 LONG_WAVE_CUTOFF = 0.25  # [Hz], fp / 2
-# When the first free long wave from the paddle is back at WG2 from the end wall at 30 m.
-LONG_WAVE_RETURN = (60.0 - 6.5) / np.sqrt(G * WAVE1.depth)  # [s]
+# Where the long waves are compared. Near the paddle a first-order paddle's parasitic free long
+# wave is nearly in anti-phase with the bound wave; it comes into phase over the beat length
+# 2 pi / (k_bound - k_free), ~100 m at 0.1 Hz: at 2 m the order-1 run is predicted to hold less
+# low-frequency energy than the order-2 run, at 10 m more (module docstring).
+LONG_WAVE_GAUGES = (2.0, 6.5, 10.0)  # [m]
+IRREGULAR_TANK = 30.0  # [m], a damping zone over its last 4 m
 
 
 def run_resumable(case, run_dir: Path) -> tuple[np.ndarray, dict[str, np.ndarray], float]:
@@ -153,10 +161,12 @@ def band_energy(eta: np.ndarray, edges=SEA_BANDS) -> np.ndarray:
 
 
 def irregular_case(dp: float, order: int, tmax: float):
-    data = wave1_case(dp=dp, tmax=tmax, length=30.0, damping_x0=26.0)
+    data = wave1_case(dp=dp, tmax=tmax, length=IRREGULAR_TANK, damping_x0=IRREGULAR_TANK - 4.0)
     data["wavemaker"] = {"type": "irregular", "x": 0.0, "hm0": 0.15, "tp": 2.0, "gamma": 3.3,
                          "components": 64, "discretisation": "energy_stretched", "seed": 1,
                          "order": order, "ramp_time": 2.0}
+    data["gauges"] += [{"name": f"x{x:g}", "kind": "elevation", "x": x}
+                       for x in LONG_WAVE_GAUGES if x not in WAVE1.gauges]
     data["output"]["snapshot_interval"] = tmax
     return validate_case(data)
 
@@ -179,24 +189,27 @@ def irregular(dp: float, order: int, tmax: float = 40.0) -> None:
 
 
 def compare_orders(case, first, second) -> None:
-    """The long waves of the order-1 run less the order-2 run's, against the parasitic free long
-    wave the 2nd-order correction cancels: the sea of both runs is the same, so this difference
-    is the correction's effect alone."""
+    """The two orders' low-frequency energy at each long-wave gauge, measured against predicted
+    (bound + parasitic for order 1, bound for order 2), and the order-1 run's long waves less the
+    order-2 run's against the parasitic free long wave the 2nd-order correction cancels: the sea
+    of both runs is the same, so this difference is the correction's effect alone."""
     paddle = make_paddle(case)
-    grid = np.arange(8.0, LONG_WAVE_RETURN, SAMPLE)
-    for i, x in enumerate(WAVE1.gauges):
-        name = f"wg{i + 1}_eta"
-        diff = low_pass(np.interp(grid, first[0], first[1][name])
-                        - np.interp(grid, second[0], second[1][name]))
-        parasitic = low_pass(parasitic_long_wave(paddle, x, grid))
-        print(f"  WG{i + 1}, order 1 less order 2, f < {LONG_WAVE_CUTOFF:g} Hz: std "
-              f"{1000 * diff.std():.2f} mm; the parasitic wave: std {1000 * parasitic.std():.2f} "
+    for x in LONG_WAVE_GAUGES:
+        grid, low1 = measured_long_waves(paddle, *first, x, case.numerics.tmax)
+        _, low2 = measured_long_waves(paddle, *second, x, case.numerics.tmax)
+        bound, parasitic = predicted_long_waves(paddle, x, grid)
+        diff = low1 - low2
+        print(f"  x = {x:g} m, {grid[0]:.0f}-{grid[-1]:.1f} s, f < {LONG_WAVE_CUTOFF:g} Hz: "
+              f"variance order 1 / order 2 {low1.var() / low2.var():.2f} (predicted "
+              f"{(bound + parasitic).var() / bound.var():.2f}); order 1 less order 2: std "
+              f"{1000 * diff.std():.2f} mm, the parasitic wave: std {1000 * parasitic.std():.2f} "
               f"mm, R {np.corrcoef(diff, parasitic)[0, 1]:.2f}, std of the difference "
               f"{1000 * (diff - parasitic).std():.2f} mm")
 
 
 def irregular_report(case, t: np.ndarray, series: dict[str, np.ndarray]) -> None:
-    """Hm0, Tp and band energies at WG1-3 against the target series; long waves at WG2."""
+    """Hm0, Tp and band energies at WG1-3 against the target series; long waves at
+    LONG_WAVE_GAUGES against the bound wave and the bound + parasitic wave."""
     paddle = make_paddle(case)
     tmax = case.numerics.tmax
     sea = np.arange(8.0, tmax, SAMPLE)
@@ -216,21 +229,42 @@ def irregular_report(case, t: np.ndarray, series: dict[str, np.ndarray]) -> None
         f"{lo:g}-{hi:g} Hz {m / tb:.3f} ({100 * tb / target_bands.sum():.0f} % of the energy)"
         for lo, hi, m, tb in zip(SEA_BANDS[:-1], SEA_BANDS[1:], measured_bands, target_bands,
                                  strict=True)))
-    window = (8.0, min(tmax, LONG_WAVE_RETURN))
-    grid = np.arange(*window, SAMPLE)
+    for x in LONG_WAVE_GAUGES:
+        grid, low = measured_long_waves(paddle, t, series, x, tmax)
+        bound, parasitic = predicted_long_waves(paddle, x, grid)
+        expected = {"bound": bound, "bound + parasitic": bound + parasitic}
+        print(f"  long waves at x = {x:g} m (f < {LONG_WAVE_CUTOFF:g} Hz, measured less the "
+              f"linear sea), {grid[0]:.0f}-{grid[-1]:.1f} s: std {1000 * low.std():.2f} mm; "
+              + "; ".join(f"{name}: std {1000 * e.std():.2f} mm, R "
+                          f"{np.corrcoef(low, e)[0, 1]:.2f}, std of the difference "
+                          f"{1000 * (low - e).std():.2f} mm" for name, e in expected.items()))
+
+
+def elevation_name(x: float) -> str:
+    """The case's name for the elevation record at x (WG1-3 or a long-wave gauge)."""
+    if x in WAVE1.gauges:
+        return f"wg{WAVE1.gauges.index(x) + 1}_eta"
+    return f"x{x:g}_eta"
+
+
+def measured_long_waves(paddle: IrregularPaddle, t, series, x: float, tmax: float
+                        ) -> tuple[np.ndarray, np.ndarray]:
+    """The low-passed elevation at x, from 8 s (the sea developed) until the first free long
+    wave from the paddle is back at x from the end wall; returns (times, elevation)."""
+    back = (2 * IRREGULAR_TANK - x) / np.sqrt(G * WAVE1.depth)
+    grid = np.arange(8.0, min(tmax, back), SAMPLE)
     # The linear sea is known at the gauge: taking it out before the low-pass leaves far less
     # of the 0.35-0.8 Hz sea to leak into the 3-4 bins below 0.25 Hz of a 13 s record.
-    low = low_pass(np.interp(grid, t, series["wg2_eta"]) - paddle.elevation(6.5, grid))
-    expected = {"bound": low_pass(bound_long_wave(
-        paddle.components, WAVE1.depth, grid, x=6.5,
-        min_frequency=paddle.min_difference_frequency))}
-    # A first-order paddle also radiates the free long wave that the 2nd-order correction cancels.
-    expected["bound + parasitic"] = expected["bound"] + low_pass(parasitic_long_wave(paddle, 6.5,
-                                                                                     grid))
-    print(f"  long waves at WG2 (f < {LONG_WAVE_CUTOFF:g} Hz, measured less the linear sea), "
-          f"{window[0]:.1f}-{window[1]:.1f} s: std {1000 * low.std():.2f} mm; " + "; ".join(
-              f"{name}: std {1000 * e.std():.2f} mm, R {np.corrcoef(low, e)[0, 1]:.2f}, std of "
-              f"the difference {1000 * (low - e).std():.2f} mm" for name, e in expected.items()))
+    return grid, low_pass(np.interp(grid, t, series[elevation_name(x)])
+                          - paddle.elevation(x, grid))
+
+
+def predicted_long_waves(paddle: IrregularPaddle, x: float, grid: np.ndarray
+                         ) -> tuple[np.ndarray, np.ndarray]:
+    """Low-passed Hasselmann bound wave and the first-order paddle's parasitic free wave at x."""
+    bound = bound_long_wave(paddle.components, WAVE1.depth, grid, x=x,
+                            min_frequency=paddle.min_difference_frequency)
+    return low_pass(bound), low_pass(parasitic_long_wave(paddle, x, grid))
 
 
 def low_pass(eta: np.ndarray, cutoff: float = LONG_WAVE_CUTOFF) -> np.ndarray:
