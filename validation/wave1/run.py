@@ -2,6 +2,7 @@
 
     python validation/wave1/run.py regular DP [TMAX] [key=value ...]   # [numerics] overrides
     python validation/wave1/run.py irregular DP ORDER [TMAX]   # JONSWAP Hm0, Tp, long waves
+    python validation/wave1/run.py irregular-so-far DP ORDER TMAX [END]   # while it runs
 
 regular: H = 0.15 m, T = 2 s, d = 0.66 m, damping zone 11-15.5 m (the paper's tank); prints the
 wave height at WG1-3 and at gauges along the tank (the decay per wavelength), Taylor statistics
@@ -23,7 +24,9 @@ low-frequency energy than the order-2 run; the two come into phase further along
 variance order 1 / order 2: 0.29 at 2 m, 1.12 at 6.5 m, 2.77 at 10 m in these windows).
 
 Runs go into runs/ next to this script (gauges in NetCDF, checkpoints): running the same command
-again continues a killed run. They are not committed.
+again continues a killed run. They are not committed. irregular-so-far reports an irregular run's
+record up to END (default: as far as it is written) without running it, for a run that spans
+sessions or to compare runs over the same window.
 """
 
 from __future__ import annotations
@@ -188,6 +191,16 @@ def irregular(dp: float, order: int, tmax: float = 40.0) -> None:
             compare_orders(irregular_case(dp, 1, tmax), first, second)
 
 
+def irregular_so_far(dp: float, order: int, tmax: float, end: float | None = None) -> None:
+    """The report of an irregular run's record up to end, as far as it is written."""
+    with xr.open_dataset(irregular_run_dir(dp, order, tmax) / GAUGES) as ds:
+        t = ds["time"].values
+        keep = t <= (t[-1] if end is None else end)
+        series = {v: ds[v].values[keep] for v in ds.data_vars}
+    print(f"irregular Wave #1, order {order}, dp = {dp:g} m, the record to {t[keep][-1]:.1f} s")
+    irregular_report(irregular_case(dp, order, tmax), t[keep], series)
+
+
 def compare_orders(case, first, second) -> None:
     """The two orders' low-frequency energy at each long-wave gauge, measured against predicted
     (bound + parasitic for order 1, bound for order 2), and the order-1 run's long waves less the
@@ -211,7 +224,7 @@ def irregular_report(case, t: np.ndarray, series: dict[str, np.ndarray]) -> None
     """Hm0, Tp and band energies at WG1-3 against the target series; long waves at
     LONG_WAVE_GAUGES against the bound wave and the bound + parasitic wave."""
     paddle = make_paddle(case)
-    tmax = case.numerics.tmax
+    tmax = min(case.numerics.tmax, t[-1])  # a run still going has a shorter record
     sea = np.arange(8.0, tmax, SAMPLE)
     measured_bands, target_bands = 0.0, 0.0
     for i, x in enumerate(WAVE1.gauges):
@@ -219,7 +232,7 @@ def irregular_report(case, t: np.ndarray, series: dict[str, np.ndarray]) -> None
         target = paddle.elevation(x, sea)
         p, q = (spectral_parameters(variance_spectrum(e, 1 / SAMPLE, method="periodogram"),
                                     fmin=0.25, fmax=1.5) for e in (eta, target))
-        print(f"  WG{i + 1}, {sea[0]:.0f}-{tmax:g} s: Hm0 = {p.hm0:.4f} m "
+        print(f"  WG{i + 1}, {sea[0]:.0f}-{tmax:.1f} s: Hm0 = {p.hm0:.4f} m "
               f"({100 * (p.hm0 / 0.15 - 1):+.1f} % of 0.15 m; target series {q.hm0:.4f} m: "
               f"{100 * (p.hm0 / q.hm0 - 1):+.1f} %), "
               f"Tp = {p.tp_smoothed:.2f} s (target series {q.tp_smoothed:.2f} s)")
@@ -291,5 +304,7 @@ if __name__ == "__main__":
     if kind == "regular":
         regular(WAVE1, dp, float(sys.argv[3]) if len(sys.argv) > 3 else 16.0, HERE / "runs",
                 ALONG, **overrides_from(sys.argv[4:]))
-    else:
+    elif kind == "irregular":
         irregular(dp, int(sys.argv[3]), *(float(a) for a in sys.argv[4:5]))
+    else:
+        irregular_so_far(dp, int(sys.argv[3]), *(float(a) for a in sys.argv[4:6]))
