@@ -80,8 +80,13 @@ def run_resumable(case, run_dir: Path) -> tuple[np.ndarray, dict[str, np.ndarray
     resume = (run_dir / CHECKPOINT).exists()
     sim = SPHRun(case, run_dir, resume=resume, overwrite=not resume)
     summary = sim.run()
+    return *read_gauges(run_dir), summary.wall_seconds
+
+
+def read_gauges(run_dir: Path) -> tuple[np.ndarray, dict[str, np.ndarray]]:
+    """A run's gauge records as written so far: (t, {variable: series})."""
     with xr.open_dataset(run_dir / GAUGES) as ds:
-        return ds["time"].values, {v: ds[v].values for v in ds.data_vars}, summary.wall_seconds
+        return ds["time"].values, {v: ds[v].values for v in ds.data_vars}
 
 
 def first_harmonic_decay(t, series, window, xs, wave: PaperWave
@@ -185,18 +190,15 @@ def irregular(dp: float, order: int, tmax: float = 40.0) -> None:
     irregular_report(case, t, series)
     other = irregular_run_dir(dp, 3 - order, tmax)
     if (other / GAUGES).exists():
-        with xr.open_dataset(other / GAUGES) as ds:
-            first, second = ((t, series), (ds["time"].values, ds)) if order == 1 else \
-                ((ds["time"].values, ds), (t, series))
-            compare_orders(irregular_case(dp, 1, tmax), first, second)
+        runs = ((t, series), read_gauges(other))
+        compare_orders(irregular_case(dp, 1, tmax), *(runs if order == 1 else runs[::-1]))
 
 
 def irregular_so_far(dp: float, order: int, tmax: float, end: float | None = None) -> None:
     """The report of an irregular run's record up to end, as far as it is written."""
-    with xr.open_dataset(irregular_run_dir(dp, order, tmax) / GAUGES) as ds:
-        t = ds["time"].values
-        keep = t <= (t[-1] if end is None else end)
-        series = {v: ds[v].values[keep] for v in ds.data_vars}
+    t, series = read_gauges(irregular_run_dir(dp, order, tmax))
+    keep = t <= (t[-1] if end is None else end)
+    series = {name: values[keep] for name, values in series.items()}
     print(f"irregular Wave #1, order {order}, dp = {dp:g} m, the record to {t[keep][-1]:.1f} s")
     irregular_report(irregular_case(dp, order, tmax), t[keep], series)
 
@@ -306,5 +308,7 @@ if __name__ == "__main__":
                 ALONG, **overrides_from(sys.argv[4:]))
     elif kind == "irregular":
         irregular(dp, int(sys.argv[3]), *(float(a) for a in sys.argv[4:5]))
-    else:
+    elif kind == "irregular-so-far":
         irregular_so_far(dp, int(sys.argv[3]), *(float(a) for a in sys.argv[4:6]))
+    else:
+        sys.exit(f"run.py: unknown kind {kind!r}; use regular, irregular or irregular-so-far")
