@@ -39,6 +39,7 @@ import xarray as xr
 
 HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE.parents[1] / "tests"))
+from hybridflume.analysis.reflection import reflection_analysis  # noqa: E402
 from hybridflume.analysis.spectral import spectral_parameters, variance_spectrum  # noqa: E402
 from hybridflume.analysis.zero_crossing import individual_waves  # noqa: E402
 from hybridflume.case.schema import validate_case  # noqa: E402
@@ -66,12 +67,16 @@ from conftest import WAVE1, PaperWave, paper_wave_case, wave1_case  # noqa: E402
 ALONG = (1.0, 2.0, 3.0, 4.0, 5.0, 8.0, 9.0, 10.0)
 SEA_BANDS = (0.25, 0.4, 0.55, 0.75, 1.0, 1.5)  # [Hz]; fp = 0.5 Hz
 LONG_WAVE_CUTOFF = 0.25  # [Hz], fp / 2
+INCIDENT_FMAX = 1.1  # [Hz]: WG2-WG3 and WG1-WG2 are half a wavelength apart at 1.14 and 1.25 Hz
 # Where the long waves are compared. Near the paddle a first-order paddle's parasitic free long
 # wave is nearly in anti-phase with the bound wave; it comes into phase over the beat length
 # 2 pi / (k_bound - k_free), ~100 m at 0.1 Hz: at 2 m the order-1 run is predicted to hold less
 # low-frequency energy than the order-2 run, at 10 m more (module docstring).
 LONG_WAVE_GAUGES = (2.0, 6.5, 10.0)  # [m]
-IRREGULAR_TANK = 30.0  # [m], a damping zone over its last 4 m
+LONG_WAVE_RECORD = 10.0  # [s]: two periods of 0.2 Hz, the least record they are compared over
+IRREGULAR_TANK = 30.0  # [m], a damping zone over its last 4 m; tank= on the command line
+HM0 = 0.15  # [m], the irregular Wave #1 of the paper; hm0= on the command line scales it
+OPTIONS = ("hm0", "tank")  # the irregular sea's command-line options
 
 
 def run_resumable(case, run_dir: Path) -> tuple[np.ndarray, dict[str, np.ndarray], float]:
@@ -168,39 +173,49 @@ def band_energy(eta: np.ndarray, edges=SEA_BANDS) -> np.ndarray:
                      zip(edges[:-1], edges[1:], strict=True)])
 
 
-def irregular_case(dp: float, order: int, tmax: float):
-    data = wave1_case(dp=dp, tmax=tmax, length=IRREGULAR_TANK, damping_x0=IRREGULAR_TANK - 4.0)
-    data["wavemaker"] = {"type": "irregular", "x": 0.0, "hm0": 0.15, "tp": 2.0, "gamma": 3.3,
+def irregular_case(dp: float, order: int, tmax: float, hm0: float = HM0,
+                   tank: float = IRREGULAR_TANK):
+    """The irregular sea in a tank of length tank: the paper's damping zone (11-15.5 m) in the
+    paper's tank, else one over the last 4 m (30 m: the long waves stay out of the windows)."""
+    damping_x0 = WAVE1.damping_x0 if tank == WAVE1.length else tank - 4.0
+    data = wave1_case(dp=dp, tmax=tmax, length=tank, damping_x0=damping_x0)
+    data["wavemaker"] = {"type": "irregular", "x": 0.0, "hm0": hm0, "tp": 2.0, "gamma": 3.3,
                          "components": 64, "discretisation": "energy_stretched", "seed": 1,
                          "order": order, "ramp_time": 2.0}
     data["gauges"] += [{"name": f"x{x:g}", "kind": "elevation", "x": x}
-                       for x in LONG_WAVE_GAUGES if x not in WAVE1.gauges]
+                       for x in sorted({*LONG_WAVE_GAUGES, *ALONG}) if x not in WAVE1.gauges]
     data["output"]["snapshot_interval"] = tmax
     return validate_case(data)
 
 
-def irregular_run_dir(dp: float, order: int, tmax: float) -> Path:
-    return HERE / "runs" / f"irregular_dp{dp:g}_order{order}_t{tmax:g}"
+def irregular_run_dir(dp: float, order: int, tmax: float, hm0: float = HM0,
+                      tank: float = IRREGULAR_TANK) -> Path:
+    options = (f"_hm0_{hm0:g}" if hm0 != HM0 else "") + (f"_tank{tank:g}"
+                                                         if tank != IRREGULAR_TANK else "")
+    return HERE / "runs" / f"irregular_dp{dp:g}_order{order}_t{tmax:g}{options}"
 
 
-def irregular(dp: float, order: int, tmax: float = 40.0) -> None:
-    case = irregular_case(dp, order, tmax)
-    t, series, wall = run_resumable(case, irregular_run_dir(dp, order, tmax))
-    print(f"irregular Wave #1, order {order}, dp = {dp:g} m, {wall:.0f} s wall")
+def irregular(dp: float, order: int, tmax: float = 40.0, **options) -> None:
+    case = irregular_case(dp, order, tmax, **options)
+    t, series, wall = run_resumable(case, irregular_run_dir(dp, order, tmax, **options))
+    print(f"irregular Wave #1 {options}, order {order}, dp = {dp:g} m, {wall:.0f} s wall")
     irregular_report(case, t, series)
-    other = irregular_run_dir(dp, 3 - order, tmax)
+    other = irregular_run_dir(dp, 3 - order, tmax, **options)
     if (other / GAUGES).exists():
         runs = ((t, series), read_gauges(other))
-        compare_orders(irregular_case(dp, 1, tmax), *(runs if order == 1 else runs[::-1]))
+        compare_orders(irregular_case(dp, 1, tmax, **options),
+                       *(runs if order == 1 else runs[::-1]))
 
 
-def irregular_so_far(dp: float, order: int, tmax: float, end: float | None = None) -> None:
+def irregular_so_far(dp: float, order: int, tmax: float, end: float | None = None,
+                     **options) -> None:
     """The report of an irregular run's record up to end, as far as it is written."""
-    t, series = read_gauges(irregular_run_dir(dp, order, tmax))
+    t, series = read_gauges(irregular_run_dir(dp, order, tmax, **options))
     keep = t <= (t[-1] if end is None else end)
     series = {name: values[keep] for name, values in series.items()}
-    print(f"irregular Wave #1, order {order}, dp = {dp:g} m, the record to {t[keep][-1]:.1f} s")
-    irregular_report(irregular_case(dp, order, tmax), t[keep], series)
+    print(f"irregular Wave #1 {options}, order {order}, dp = {dp:g} m, the record to "
+          f"{t[keep][-1]:.1f} s")
+    irregular_report(irregular_case(dp, order, tmax, **options), t[keep], series)
 
 
 def compare_orders(case, first, second) -> None:
@@ -209,9 +224,10 @@ def compare_orders(case, first, second) -> None:
     order-2 run's against the parasitic free long wave the 2nd-order correction cancels: the sea
     of both runs is the same, so this difference is the correction's effect alone."""
     paddle = make_paddle(case)
-    for x in LONG_WAVE_GAUGES:
-        grid, low1 = measured_long_waves(paddle, *first, x, case.numerics.tmax)
-        _, low2 = measured_long_waves(paddle, *second, x, case.numerics.tmax)
+    for x in long_wave_gauges(case):
+        grid, low1 = measured_long_waves(paddle, *first, x, case.numerics.tmax,
+                                         case.domain.x_max)
+        _, low2 = measured_long_waves(paddle, *second, x, case.numerics.tmax, case.domain.x_max)
         bound, parasitic = predicted_long_waves(paddle, x, grid)
         diff = low1 - low2
         print(f"  x = {x:g} m, {grid[0]:.0f}-{grid[-1]:.1f} s, f < {LONG_WAVE_CUTOFF:g} Hz: "
@@ -226,6 +242,7 @@ def irregular_report(case, t: np.ndarray, series: dict[str, np.ndarray]) -> None
     """Hm0, Tp and band energies at WG1-3 against the target series; long waves at
     LONG_WAVE_GAUGES against the bound wave and the bound + parasitic wave."""
     paddle = make_paddle(case)
+    hm0 = case.wavemaker.hm0
     tmax = min(case.numerics.tmax, t[-1])  # a run still going has a shorter record
     sea = np.arange(8.0, tmax, SAMPLE)
     measured_bands, target_bands = 0.0, 0.0
@@ -235,17 +252,19 @@ def irregular_report(case, t: np.ndarray, series: dict[str, np.ndarray]) -> None
         p, q = (spectral_parameters(variance_spectrum(e, 1 / SAMPLE, method="periodogram"),
                                     fmin=0.25, fmax=1.5) for e in (eta, target))
         print(f"  WG{i + 1}, {sea[0]:.0f}-{tmax:.1f} s: Hm0 = {p.hm0:.4f} m "
-              f"({100 * (p.hm0 / 0.15 - 1):+.1f} % of 0.15 m; target series {q.hm0:.4f} m: "
+              f"({100 * (p.hm0 / hm0 - 1):+.1f} % of {hm0:g} m; target series {q.hm0:.4f} m: "
               f"{100 * (p.hm0 / q.hm0 - 1):+.1f} %), "
               f"Tp = {p.tp_smoothed:.2f} s (target series {q.tp_smoothed:.2f} s)")
         measured_bands = measured_bands + band_energy(eta)
         target_bands = target_bands + band_energy(target)
+    incident_against_target(paddle, sea, t, series)
     print("  energy measured / target series, WG1-3 together: " + ", ".join(
         f"{lo:g}-{hi:g} Hz {m / tb:.3f} ({100 * tb / target_bands.sum():.0f} % of the energy)"
         for lo, hi, m, tb in zip(SEA_BANDS[:-1], SEA_BANDS[1:], measured_bands, target_bands,
                                  strict=True)))
-    for x in LONG_WAVE_GAUGES:
-        grid, low = measured_long_waves(paddle, t, series, x, tmax)
+    along_the_tank(case, paddle, sea, t, series)
+    for x in long_wave_gauges(case):
+        grid, low = measured_long_waves(paddle, t, series, x, tmax, case.domain.x_max)
         bound, parasitic = predicted_long_waves(paddle, x, grid)
         expected = {"bound": bound, "bound + parasitic": bound + parasitic}
         print(f"  long waves at x = {x:g} m (f < {LONG_WAVE_CUTOFF:g} Hz, measured less the "
@@ -255,6 +274,39 @@ def irregular_report(case, t: np.ndarray, series: dict[str, np.ndarray]) -> None
                           f"{1000 * (low - e).std():.2f} mm" for name, e in expected.items()))
 
 
+def incident_against_target(paddle: IrregularPaddle, sea: np.ndarray, t, series) -> None:
+    """Incident Hm0 (Mansard & Funke over WG1-3) against the target series' own: the tank's
+    reflection out of the comparison (in the paper's 15.5 m tank the damping zone's 3 % makes a
+    standing pattern along the tank). The target series is incident only; its Kr is what the
+    method reads into a short record of a random sea that has none."""
+    measured, target = (reflection_analysis(
+        np.array([record(x) for x in WAVE1.gauges]), WAVE1.gauges, 1 / SAMPLE, WAVE1.depth,
+        fmin=SEA_BANDS[0], fmax=INCIDENT_FMAX).attrs for record in
+        (lambda x: np.interp(sea, t, series[elevation_name(x)]),
+         lambda x: paddle.elevation(x, sea)))
+    print(f"  incident (Mansard & Funke, WG1-3, {SEA_BANDS[0]:g}-{INCIDENT_FMAX:g} Hz): Hm0 = "
+          f"{measured['Hm0_incident']:.4f} m, target "
+          f"series {target['Hm0_incident']:.4f} m: "
+          f"{100 * (measured['Hm0_incident'] / target['Hm0_incident'] - 1):+.1f} %; "
+          f"Kr {measured['Kr']:.3f} (target series {target['Kr']:.3f})")
+
+
+def along_the_tank(case, paddle: IrregularPaddle, sea: np.ndarray, t, series) -> None:
+    """Energy measured / target series in the peak band and in all of 0.25-1.5 Hz at every
+    elevation gauge the record holds: where along the tank the sea loses or regains energy."""
+    ratios = []
+    for gauge in sorted(case.gauges, key=lambda g: g.x):
+        name = f"{gauge.name}_eta"
+        if gauge.kind != "elevation" or name not in series:
+            continue  # runs made before the gauges at ALONG were added lack them
+        measured = band_energy(np.interp(sea, t, series[name]))
+        target = band_energy(paddle.elevation(gauge.x, sea))
+        ratios.append(f"x = {gauge.x:g}: {measured[1] / target[1]:.3f} / "
+                      f"{measured[1:].sum() / target[1:].sum():.3f}")
+    print(f"  energy measured / target series along the tank, {SEA_BANDS[1]:g}-{SEA_BANDS[2]:g}"
+          f" Hz / {SEA_BANDS[1]:g}-{SEA_BANDS[-1]:g} Hz: " + ", ".join(ratios))
+
+
 def elevation_name(x: float) -> str:
     """The case's name for the elevation record at x (WG1-3 or a long-wave gauge)."""
     if x in WAVE1.gauges:
@@ -262,12 +314,23 @@ def elevation_name(x: float) -> str:
     return f"x{x:g}_eta"
 
 
-def measured_long_waves(paddle: IrregularPaddle, t, series, x: float, tmax: float
-                        ) -> tuple[np.ndarray, np.ndarray]:
+def long_wave_gauges(case) -> list[float]:
+    """The LONG_WAVE_GAUGES whose record before the paddle's free long wave is back from the end
+    wall is long enough to hold the long waves (in a short tank, none)."""
+    return [x for x in LONG_WAVE_GAUGES
+            if return_time(x, case.domain.x_max) - 8.0 >= LONG_WAVE_RECORD]
+
+
+def return_time(x: float, tank: float) -> float:
+    """When the first free long wave from the paddle is back at x from the end wall [s]."""
+    return (2 * tank - x) / np.sqrt(G * WAVE1.depth)
+
+
+def measured_long_waves(paddle: IrregularPaddle, t, series, x: float, tmax: float,
+                        tank: float) -> tuple[np.ndarray, np.ndarray]:
     """The low-passed elevation at x, from 8 s (the sea developed) until the first free long
     wave from the paddle is back at x from the end wall; returns (times, elevation)."""
-    back = (2 * IRREGULAR_TANK - x) / np.sqrt(G * WAVE1.depth)
-    grid = np.arange(8.0, min(tmax, back), SAMPLE)
+    grid = np.arange(8.0, min(tmax, return_time(x, tank)), SAMPLE)
     # The linear sea is known at the gauge: taking it out before the low-pass leaves far less
     # of the 0.35-0.8 Hz sea to leak into the 3-4 bins below 0.25 Hz of a 13 s record.
     return grid, low_pass(np.interp(grid, t, series[elevation_name(x)])
@@ -306,9 +369,13 @@ if __name__ == "__main__":
     if kind == "regular":
         regular(WAVE1, dp, float(sys.argv[3]) if len(sys.argv) > 3 else 16.0, HERE / "runs",
                 ALONG, **overrides_from(sys.argv[4:]))
-    elif kind == "irregular":
-        irregular(dp, int(sys.argv[3]), *(float(a) for a in sys.argv[4:5]))
-    elif kind == "irregular-so-far":
-        irregular_so_far(dp, int(sys.argv[3]), *(float(a) for a in sys.argv[4:6]))
+    elif kind in ("irregular", "irregular-so-far"):
+        numbers = [float(a) for a in sys.argv[4:] if "=" not in a]
+        scale = {k: float(v) for k, v in (a.split("=") for a in sys.argv[4:] if "=" in a)}
+        if set(scale) - set(OPTIONS):
+            sys.exit(f"run.py: unknown option {sorted(set(scale) - set(OPTIONS))}; the options "
+                     f"are {', '.join(f'{name}=VALUE' for name in OPTIONS)}")
+        run = irregular if kind == "irregular" else irregular_so_far
+        run(dp, int(sys.argv[3]), *numbers, **scale)
     else:
         sys.exit(f"run.py: unknown kind {kind!r}; use regular, irregular or irregular-so-far")
