@@ -132,6 +132,24 @@ def test_check_states_the_height_loss_measured_at_the_case_resolution():
     assert "coefh 1" in row(dp=0.04, coefh=1.0) and "use coefh >= 1.2" in row(dp=0.04, coefh=1.0)
 
 
+def test_check_states_the_irregular_hm0_deficit_measured_at_the_case_resolution():
+    from hybridflume.case.schema import validate_case
+    from hybridflume.sph.wavemaker import expected_height_loss
+
+    def row(hm0, dp, **numerics):
+        data = wave1_case(dp=dp, **numerics)
+        data["wavemaker"] = {"type": "irregular", "x": 0.0, "hm0": hm0, "tp": 2.0}
+        [(_, text)] = expected_height_loss(validate_case(data), 4.524)
+        return " ".join(text.split())
+
+    # Not the regular wave's 0.1 % per wavelength at 7.5: the sea's smaller waves lose more.
+    assert "about 5.8 %" in row(0.15, 0.02) and "Hm0/dp = 7.5" in row(0.15, 0.02)
+    assert "about 6.4 %" in row(0.15, 0.04) and "about 8 %" in row(0.075, 0.04)
+    assert "Hm0/dp = 7.5" in row(0.15, 0.01)  # finer than measured: the finest measured
+    assert "refine dp" in row(0.05, 0.04)
+    assert "not measured" in row(0.15, 0.04, pressure_gradient="standard")
+
+
 def test_series_paddle_file_is_found_relative_to_the_case(tmp_path):
     import tomli_w
 

@@ -1,8 +1,8 @@
 """Seed appendix D Wave #1 in SPH (Altomare et al. 2017): regular and irregular generation.
 
     python validation/wave1/run.py regular DP [TMAX] [key=value ...]   # [numerics] overrides
-    python validation/wave1/run.py irregular DP ORDER [TMAX]   # JONSWAP Hm0, Tp, long waves
-    python validation/wave1/run.py irregular-so-far DP ORDER TMAX [END]   # while it runs
+    python validation/wave1/run.py irregular DP ORDER [TMAX] [hm0=M] [tank=L]   # JONSWAP sea
+    python validation/wave1/run.py irregular-so-far DP ORDER TMAX [END] [hm0=M] [tank=L]
 
 regular: H = 0.15 m, T = 2 s, d = 0.66 m, damping zone 11-15.5 m (the paper's tank); prints the
 wave height at WG1-3 and at gauges along the tank (the decay per wavelength), Taylor statistics
@@ -13,8 +13,10 @@ periods, and the damping zone's reflection coefficient (Mansard & Funke over WG1
 irregular: JONSWAP Hm0 = 0.15 m, Tp = 2 s, gamma 3.3, 64 components (energy_stretched, seed 1)
 in a 30 m tank with a damping zone from 26 m, to TMAX (default 40 s). Prints Hm0 and Tp at WG1-3
 from 8 s to TMAX, against the nominal values and against the paddle's target series at the gauge
-over the same window (a finite record of a random sea does not hold Hm0 = 0.15 m), the energy
-ratio measured / target in frequency bands, and the low-frequency (f < fp/2) elevation at 2, 6.5
+over the same window (a finite record of a random sea does not hold Hm0 = 0.15 m), the incident
+Hm0 (Mansard & Funke over WG1-3) against the target series', the energy ratio measured / target
+in frequency bands (WG1-3 together, and the peak band at every gauge along the tank), and the
+low-frequency (f < fp/2) elevation at 2, 6.5
 and 10 m against Hasselmann's bound long wave and, for order 1, the bound wave plus the parasitic
 free long wave, over the window before the first free long wave from the paddle returns from
 the end wall. With both orders' runs present it compares their low-frequency variance (measured
@@ -22,6 +24,8 @@ and predicted) and their difference against the parasitic wave. Near the paddle 
 wave is nearly in anti-phase with the bound wave, so there the order-1 run holds less
 low-frequency energy than the order-2 run; the two come into phase further along (predicted
 variance order 1 / order 2: 0.29 at 2 m, 1.12 at 6.5 m, 2.77 at 10 m in these windows).
+hm0= scales the sea (the same seed and spectrum shape); tank=15.5 is the paper's tank with its
+damping zone from 11 m, where the long waves are back from the end wall too soon to compare.
 
 Runs go into runs/ next to this script (gauges in NetCDF, checkpoints): running the same command
 again continues a killed run. They are not committed. irregular-so-far reports an irregular run's

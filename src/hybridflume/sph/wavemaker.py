@@ -103,6 +103,12 @@ def wave_summary(case: Case, excursion: tuple[float, float]
 SPH_LOSS_PER_WAVELENGTH = {"kgc": ((3.75, 0.02), (7.5, 0.001), (10.0, 0.0)),
                            "standard": ((3.75, 0.035),)}
 SPH_LOSS_COEFH = 1.2  # the one value measured since the 2026-12-13 neighbour-search fix
+# An irregular sea loses more than the regular wave of H = Hm0: its smaller waves and shorter
+# components sit far below Hm0/dp, and SPH damps a wave more the smaller it is against dp (half
+# the sea at the same dp: 3.5 % per wavelength at the peak against 2.2 %). Measured on irregular
+# Wave #1 (JONSWAP, gamma 3.3, Tp 2 s, kgc): the incident Hm0 at WG1-3, 1.3-1.6 peak wavelengths
+# from the paddle, below the paddle's linear target series, as (Hm0/dp, deficit):
+SPH_IRREGULAR_HM0_DEFICIT = ((1.875, 0.080), (3.75, 0.064), (7.5, 0.058))
 
 
 def expected_height_loss(case: Case, length: float) -> list[tuple[str, str]]:
@@ -121,7 +127,9 @@ def expected_height_loss(case: Case, length: float) -> list[tuple[str, str]]:
     if coefh > SPH_LOSS_COEFH:
         return [("SPH height loss", f"not measured above coefh {SPH_LOSS_COEFH:g}")]
     gradient = case.numerics.pressure_gradient
-    resolution = (w.height if w.type == "regular" else w.hm0) / case.numerics.dp
+    if w.type == "irregular":
+        return [("SPH height loss", irregular_hm0_deficit(w.hm0 / case.numerics.dp, gradient))]
+    resolution = w.height / case.numerics.dp
     measured = SPH_LOSS_PER_WAVELENGTH[gradient]
     coarsest = measured[0]
     if resolution < coarsest[0] * (1 - 1e-6):
@@ -133,7 +141,21 @@ def expected_height_loss(case: Case, length: float) -> list[tuple[str, str]]:
     row = (f"about {100 * loss:g} % per wavelength with the {gradient} pressure gradient "
            f"(measured at H/dp = {at:g}, validation/wave1): {n:.1f} L to the farthest gauge, so "
            f"expect heights there about {1 - (1 - loss) ** n:.0%} below the target")
-    if w.type == "irregular":
-        row += ("; components shorter than the peak's lose more (their viscous decay grows as "
-                "k^2)")
     return [("SPH height loss", row)]
+
+
+def irregular_hm0_deficit(resolution: float, gradient: str) -> str:
+    """The `check` row of an irregular sea at Hm0/dp = resolution, from the measured table."""
+    coarsest = SPH_IRREGULAR_HM0_DEFICIT[0]
+    if gradient != "kgc":
+        return (f"not measured for an irregular sea with the {gradient} pressure gradient; with "
+                f"kgc its Hm0 is {100 * SPH_IRREGULAR_HM0_DEFICIT[-1][1]:g} % or more below the "
+                "target 1.3-1.6 peak wavelengths out (validation/wave1)")
+    if resolution < coarsest[0] * (1 - 1e-6):
+        return (f"not measured below Hm0/dp = {coarsest[0]:g}, where Hm0 is "
+                f"{100 * coarsest[1]:g} % below the target 1.3-1.6 peak wavelengths out "
+                f"(validation/wave1); at Hm0/dp = {resolution:.1f} expect more: refine dp")
+    at, deficit = [m for m in SPH_IRREGULAR_HM0_DEFICIT if m[0] <= resolution * (1 + 1e-6)][-1]
+    return (f"Hm0 about {100 * deficit:g} % below the paddle's target 1.3-1.6 peak wavelengths "
+            f"out (measured at Hm0/dp = {at:g}, validation/wave1; the shorter components lose "
+            "most), more further along")
