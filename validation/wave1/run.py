@@ -298,17 +298,23 @@ def incident_against_target(paddle: IrregularPaddle, sea: np.ndarray, t, series)
 def along_the_tank(case, paddle: IrregularPaddle, sea: np.ndarray, t, series) -> None:
     """Energy measured / target series in the peak band and in all of 0.25-1.5 Hz at every
     elevation gauge the record holds: where along the tank the sea loses or regains energy."""
-    ratios = []
+    xs, peak, whole = [], [], []
     for gauge in sorted(case.gauges, key=lambda g: g.x):
         name = f"{gauge.name}_eta"
         if gauge.kind != "elevation" or name not in series:
             continue  # runs made before the gauges at ALONG were added lack them
         measured = band_energy(np.interp(sea, t, series[name]))
         target = band_energy(paddle.elevation(gauge.x, sea))
-        ratios.append(f"x = {gauge.x:g}: {measured[1] / target[1]:.3f} / "
-                      f"{measured[1:].sum() / target[1:].sum():.3f}")
+        xs.append(gauge.x)
+        peak.append(measured[1] / target[1])
+        whole.append(measured[1:].sum() / target[1:].sum())
+    # The peak band's amplitude decay per wavelength at Tp, fitted over the gauges.
+    slope = np.polyfit(xs, 0.5 * np.log(peak), 1)[0]
+    decay = 1.0 - np.exp(slope * wavelength(case.wavemaker.tp, WAVE1.depth))
     print(f"  energy measured / target series along the tank, {SEA_BANDS[1]:g}-{SEA_BANDS[2]:g}"
-          f" Hz / {SEA_BANDS[1]:g}-{SEA_BANDS[-1]:g} Hz: " + ", ".join(ratios))
+          f" Hz / {SEA_BANDS[1]:g}-{SEA_BANDS[-1]:g} Hz: " + ", ".join(
+              f"x = {x:g}: {p:.3f} / {w:.3f}" for x, p, w in zip(xs, peak, whole, strict=True))
+          + f"; the peak band's amplitude decays {100 * decay:.1f} % per wavelength")
 
 
 def elevation_name(x: float) -> str:
