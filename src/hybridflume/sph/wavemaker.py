@@ -105,7 +105,7 @@ SPH_LOSS_PER_WAVELENGTH = {"kgc": ((3.75, 0.02), (7.5, 0.001), (10.0, 0.0)),
 SPH_LOSS_COEFH = 1.2  # the one value measured since the 2026-12-13 neighbour-search fix
 # An irregular sea loses more than the regular wave of H = Hm0: its smaller waves and shorter
 # components sit far below Hm0/dp, and SPH damps a wave more the smaller it is against dp (half
-# the sea at the same dp: 3.5 % per wavelength at the peak against 2.2 %). Measured on irregular
+# the sea at the same dp: 3.2 % per wavelength at the peak against 2.1 %). Measured on irregular
 # Wave #1 (JONSWAP, gamma 3.3, Tp 2 s, kgc): the incident Hm0 at WG1-3, 1.3-1.6 peak wavelengths
 # from the paddle, below the paddle's linear target series, as (Hm0/dp, deficit):
 SPH_IRREGULAR_HM0_DEFICIT = ((1.875, 0.080), (3.75, 0.064), (7.5, 0.058))
