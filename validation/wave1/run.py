@@ -15,15 +15,15 @@ in a 30 m tank with a damping zone from 26 m, to TMAX (default 40 s). Prints Hm0
 from 8 s to TMAX, against the nominal values and against the paddle's target series at the gauge
 over the same window (a finite record of a random sea does not hold Hm0 = 0.15 m), the incident
 Hm0 (Mansard & Funke over WG1-3) against the target series', the energy ratio measured / target
-in frequency bands (WG1-3 together, and the peak band at every gauge along the tank), and the
-low-frequency (f < fp/2) elevation at 2, 6.5
-and 10 m against Hasselmann's bound long wave and, for order 1, the bound wave plus the parasitic
-free long wave, over the window before the first free long wave from the paddle returns from
-the end wall. With both orders' runs present it compares their low-frequency variance (measured
-and predicted) and their difference against the parasitic wave. Near the paddle the parasitic
-wave is nearly in anti-phase with the bound wave, so there the order-1 run holds less
-low-frequency energy than the order-2 run; the two come into phase further along (predicted
-variance order 1 / order 2: 0.29 at 2 m, 1.12 at 6.5 m, 2.77 at 10 m in these windows).
+in frequency bands (WG1-3 together, and the peak band at every gauge along the tank, with its
+decay per wavelength), and the low-frequency (f < fp/2) elevation at 2, 6.5 and 10 m against
+Hasselmann's bound long wave and, for order 1, the bound wave plus the parasitic free long wave,
+over the window before the first free long wave from the paddle returns from the end wall. With
+both orders' runs present it compares their low-frequency variance (measured and predicted) and
+their difference against the parasitic wave. Near the paddle the parasitic wave is nearly in
+anti-phase with the bound wave, so there the order-1 run holds less low-frequency energy than
+the order-2 run; the two come into phase further along (predicted variance order 1 / order 2:
+0.29 at 2 m, 1.12 at 6.5 m, 2.77 at 10 m in these windows).
 hm0= scales the sea (the same seed and spectrum shape); tank=15.5 is the paper's tank with its
 damping zone from 11 m, where the long waves are back from the end wall too soon to compare.
 
@@ -70,6 +70,7 @@ from conftest import WAVE1, PaperWave, paper_wave_case, wave1_case  # noqa: E402
 
 ALONG = (1.0, 2.0, 3.0, 4.0, 5.0, 8.0, 9.0, 10.0)
 SEA_BANDS = (0.25, 0.4, 0.55, 0.75, 1.0, 1.5)  # [Hz]; fp = 0.5 Hz
+SEA_FROM = 8.0  # [s]: the irregular sea is developed at 10 m (peak components) from here on
 LONG_WAVE_CUTOFF = 0.25  # [Hz], fp / 2
 INCIDENT_FMAX = 1.1  # [Hz]: WG2-WG3 and WG1-WG2 are half a wavelength apart at 1.14 and 1.25 Hz
 # Where the long waves are compared. Near the paddle a first-order paddle's parasitic free long
@@ -248,7 +249,7 @@ def irregular_report(case, t: np.ndarray, series: dict[str, np.ndarray]) -> None
     paddle = make_paddle(case)
     hm0 = case.wavemaker.hm0
     tmax = min(case.numerics.tmax, t[-1])  # a run still going has a shorter record
-    sea = np.arange(8.0, tmax, SAMPLE)
+    sea = np.arange(SEA_FROM, tmax, SAMPLE)
     measured_bands, target_bands = 0.0, 0.0
     for i, x in enumerate(WAVE1.gauges):
         eta = np.interp(sea, t, series[f"wg{i + 1}_eta"])
@@ -296,7 +297,7 @@ def incident_against_target(paddle: IrregularPaddle, sea: np.ndarray, t, series)
 
 
 def along_the_tank(case, paddle: IrregularPaddle, sea: np.ndarray, t, series) -> None:
-    """Energy measured / target series in the peak band and in all of 0.25-1.5 Hz at every
+    """Energy measured / target series in the peak band and in all of 0.4-1.5 Hz at every
     elevation gauge the record holds: where along the tank the sea loses or regains energy."""
     xs, peak, whole = [], [], []
     for gauge in sorted(case.gauges, key=lambda g: g.x):
@@ -328,7 +329,7 @@ def long_wave_gauges(case) -> list[float]:
     """The LONG_WAVE_GAUGES whose record before the paddle's free long wave is back from the end
     wall is long enough to hold the long waves (in a short tank, none)."""
     return [x for x in LONG_WAVE_GAUGES
-            if return_time(x, case.domain.x_max) - 8.0 >= LONG_WAVE_RECORD]
+            if return_time(x, case.domain.x_max) - SEA_FROM >= LONG_WAVE_RECORD]
 
 
 def return_time(x: float, tank: float) -> float:
@@ -340,7 +341,7 @@ def measured_long_waves(paddle: IrregularPaddle, t, series, x: float, tmax: floa
                         tank: float) -> tuple[np.ndarray, np.ndarray]:
     """The low-passed elevation at x, from 8 s (the sea developed) until the first free long
     wave from the paddle is back at x from the end wall; returns (times, elevation)."""
-    grid = np.arange(8.0, min(tmax, return_time(x, tank)), SAMPLE)
+    grid = np.arange(SEA_FROM, min(tmax, return_time(x, tank)), SAMPLE)
     # The linear sea is known at the gauge: taking it out before the low-pass leaves far less
     # of the 0.35-0.8 Hz sea to leak into the 3-4 bins below 0.25 Hz of a 13 s record.
     return grid, low_pass(np.interp(grid, t, series[elevation_name(x)])
