@@ -132,11 +132,12 @@ def expected_height_loss(case: Case, length: float) -> list[tuple[str, str]]:
     resolution = w.height / case.numerics.dp
     measured = SPH_LOSS_PER_WAVELENGTH[gradient]
     coarsest = measured[0]
-    if resolution < coarsest[0] * (1 - 1e-6):
+    finest = finest_measured(measured, resolution)
+    if finest is None:
         return [("SPH height loss", f"not measured below H/dp = {coarsest[0]:g}, where it is "
                  f"{100 * coarsest[1]:g} % per wavelength with the {gradient} pressure gradient "
                  f"(validation/wave1); at H/dp = {resolution:.1f} expect more: refine dp")]
-    at, loss = [m for m in measured if m[0] <= resolution * (1 + 1e-6)][-1]
+    at, loss = finest
     n = (max(xs) - w.x) / length
     row = (f"about {100 * loss:g} % per wavelength with the {gradient} pressure gradient "
            f"(measured at H/dp = {at:g}, validation/wave1): {n:.1f} L to the farthest gauge, so "
@@ -144,18 +145,26 @@ def expected_height_loss(case: Case, length: float) -> list[tuple[str, str]]:
     return [("SPH height loss", row)]
 
 
+def finest_measured(table, resolution: float) -> tuple[float, float] | None:
+    """The entry of a (resolution, value) table, coarsest first, of the finest run not finer than
+    resolution (to a rounding); None below the coarsest."""
+    below = [entry for entry in table if entry[0] <= resolution * (1 + 1e-6)]
+    return below[-1] if below else None
+
+
 def irregular_hm0_deficit(resolution: float, gradient: str) -> str:
     """The `check` row of an irregular sea at Hm0/dp = resolution, from the measured table."""
     coarsest = SPH_IRREGULAR_HM0_DEFICIT[0]
+    finest = finest_measured(SPH_IRREGULAR_HM0_DEFICIT, resolution)
     if gradient != "kgc":
         return (f"not measured for an irregular sea with the {gradient} pressure gradient; with "
                 f"kgc its Hm0 is {100 * SPH_IRREGULAR_HM0_DEFICIT[-1][1]:g} % or more below the "
                 "target 1.3-1.6 peak wavelengths out (validation/wave1)")
-    if resolution < coarsest[0] * (1 - 1e-6):
+    if finest is None:
         return (f"not measured below Hm0/dp = {coarsest[0]:g}, where Hm0 is "
                 f"{100 * coarsest[1]:g} % below the target 1.3-1.6 peak wavelengths out "
                 f"(validation/wave1); at Hm0/dp = {resolution:.1f} expect more: refine dp")
-    at, deficit = [m for m in SPH_IRREGULAR_HM0_DEFICIT if m[0] <= resolution * (1 + 1e-6)][-1]
+    at, deficit = finest
     return (f"Hm0 about {100 * deficit:g} % below the paddle's target 1.3-1.6 peak wavelengths "
             f"out (measured at Hm0/dp = {at:g}, validation/wave1; the shorter components lose "
             "most), more further along")
