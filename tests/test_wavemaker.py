@@ -145,7 +145,8 @@ def test_check_states_the_irregular_hm0_deficit_measured_at_the_case_resolution(
     # Not the regular wave's 0.1 % per wavelength at 7.5: the sea's smaller waves lose more.
     assert "about 5.8 %" in row(0.15, 0.02) and "Hm0/dp = 7.5" in row(0.15, 0.02)
     assert "about 6.4 %" in row(0.15, 0.04) and "about 8 %" in row(0.075, 0.04)
-    assert "Hm0/dp = 7.5" in row(0.15, 0.01)  # finer than measured: the finest measured
+    assert "about 4.8 %" in row(0.15, 0.015) and "Hm0/dp = 10" in row(0.15, 0.015)
+    assert "Hm0/dp = 10" in row(0.15, 0.01)  # finer than measured: the finest measured
     assert "refine dp" in row(0.05, 0.04)
     assert "not measured" in row(0.15, 0.04, pressure_gradient="standard")
 

@@ -3,6 +3,7 @@
     python validation/wave1/run.py regular DP [TMAX] [key=value ...]   # [numerics] overrides
     python validation/wave1/run.py irregular DP ORDER [TMAX] [hm0=M] [tank=L]   # JONSWAP sea
     python validation/wave1/run.py irregular-so-far DP ORDER TMAX [END] [hm0=M] [tank=L]
+    python validation/wave1/run.py bichromatic DP   # a small wave beside a large one, and alone
 
 regular: H = 0.15 m, T = 2 s, d = 0.66 m, damping zone 11-15.5 m (the paper's tank); prints the
 wave height at WG1-3 and at gauges along the tank (the decay per wavelength), Taylor statistics
@@ -12,18 +13,20 @@ periods, and the damping zone's reflection coefficient (Mansard & Funke over WG1
 
 irregular: JONSWAP Hm0 = 0.15 m, Tp = 2 s, gamma 3.3, 64 components (energy_stretched, seed 1)
 in a 30 m tank with a damping zone from 26 m, to TMAX (default 40 s). Prints Hm0 and Tp at WG1-3
-from 8 s to TMAX, against the nominal values and against the paddle's target series at the gauge
-over the same window (a finite record of a random sea does not hold Hm0 = 0.15 m), the incident
-Hm0 (Mansard & Funke over WG1-3) against the target series', the energy ratio measured / target
-in frequency bands (WG1-3 together, and the peak band at every gauge along the tank, with its
-decay per wavelength), and the low-frequency (f < fp/2) elevation at 2, 6.5 and 10 m against
-Hasselmann's bound long wave and, for order 1, the bound wave plus the parasitic free long wave,
-over the window before the first free long wave from the paddle returns from the end wall. With
-both orders' runs present it compares their low-frequency variance (measured and predicted) and
-their difference against the parasitic wave. Near the paddle the parasitic wave is nearly in
-anti-phase with the bound wave, so there the order-1 run holds less low-frequency energy than
-the order-2 run; the two come into phase further along (predicted variance order 1 / order 2:
-0.29 at 2 m, 1.12 at 6.5 m, 2.77 at 10 m in these windows).
+from 8 s to TMAX, against the nominal values and, over the same window (a finite record of a
+random sea does not hold Hm0 = 0.15 m), against the paddle's linear target series at the gauge
+and against the nonlinear reference (the wave model driven by the same components, the sea
+without SPH's numerics), the incident Hm0 (Mansard & Funke over WG1-3) against both, the energy
+ratio measured / reference in frequency bands (WG1-3 together, and against the target series the
+peak band at every gauge along the tank, with its decay per wavelength), and the low-frequency
+(f < fp/2) elevation at 2, 6.5 and 10 m against Hasselmann's bound long wave and, for order 1,
+the bound wave plus the parasitic free long wave, over the window before the first free long
+wave from the paddle returns from the end wall. With both orders' runs present it compares their
+low-frequency variance (measured and predicted) and their difference against the parasitic wave.
+Near the paddle the parasitic wave is nearly in anti-phase with the bound wave, so there the
+order-1 run holds less low-frequency energy than the order-2 run; the two come into phase
+further along (predicted variance order 1 / order 2: 0.29 at 2 m, 1.12 at 6.5 m, 2.77 at 10 m in
+these windows).
 hm0= scales the sea (the same seed and spectrum shape); tank=15.5 is the paper's tank with its
 damping zone from 11 m, where the long waves are back from the end wall too soon to compare.
 
@@ -31,6 +34,10 @@ Runs go into runs/ next to this script (gauges in NetCDF, checkpoints): running 
 again continues a killed run. They are not committed. irregular-so-far reports an irregular run's
 record up to END (default: as far as it is written) without running it, for a run that spans
 sessions or to compare runs over the same window.
+
+bichromatic: a 20 mm wave at 0.67 Hz beside a 75 mm one at 0.5 Hz, and each alone, from a
+first-order piston in a 10 m flume, in SPH and in the wave model: the sea's own nonlinearity,
+which takes energy out of the irregular sea's 0.55-0.75 Hz band in both models alike.
 """
 
 from __future__ import annotations
@@ -59,6 +66,7 @@ from hybridflume.waves.paddle import (  # noqa: E402
     subharmonic_stroke,
 )
 from hybridflume.waves.spectra import Components  # noqa: E402
+from hybridflume.waves2dv import NonHydrostaticFlume, SpectralIncident  # noqa: E402
 from test_wave_generation_sph import (  # noqa: E402
     SAMPLE,
     StreamFunctionWave,
@@ -82,6 +90,23 @@ LONG_WAVE_RECORD = 10.0  # [s]: two periods of 0.2 Hz, the least record they are
 IRREGULAR_TANK = 30.0  # [m], a damping zone over its last 4 m; tank= on the command line
 HM0 = 0.15  # [m], the irregular Wave #1 of the paper; hm0= on the command line scales it
 OPTIONS = ("hm0", "tank")  # the irregular sea's command-line options
+# The nonlinear reference. A sea this steep is not the linear sum of its components: beside the
+# peak waves the 0.55-1 Hz components come out lower (a 20 mm 0.67 Hz wave is 18.9 mm 1 m out
+# beside a 75 mm 0.5 Hz one and 19.9 mm alone, in the wave model and in SPH alike: `bichromatic`)
+# and the sum-frequency waves add energy at 1-1.5 Hz. The non-hydrostatic wave model driven at
+# x = 0 by the paddle's components gives that sea without SPH's numerics. Converged: Hm0 at WG1-3
+# within 0.1 point from 3 to 8 layers; 0.5-0.6, 0.3, 0.1-0.2 point from dx 20 to 10 to 5 to 2.5 mm.
+REFERENCE_LAYERS = 5
+REFERENCE_DX = 0.005  # [m]
+REFERENCE_FLUME = 45.0  # [m]: with a 15 m sponge at its end nothing is back at 10 m by 22 s
+REFERENCE_SPONGE = 15.0  # [m]
+REFERENCE = "wave_model_reference.nc"  # kept in the SPH run's directory
+# `bichromatic`: the small wave of 0.55-0.75 Hz the sea loses, beside a peak wave and alone.
+BICHROMATIC = {"pair": ((0.5, 0.075), (2 / 3, 0.02)), "small": ((2 / 3, 0.02),),
+               "large": ((0.5, 0.075),)}  # (f [Hz], amplitude [m]) per wave
+BICHROMATIC_GAUGES = (0.5, 1.0, 1.5, 2.0, 3.0, 4.0, 5.0)  # [m]
+BICHROMATIC_RAMP = 4.0  # [s]
+BICHROMATIC_WINDOW = (9.0, 15.0)  # [s]: 6 s, a common period; the waves are at 5 m by 9 s
 
 
 def run_resumable(case, run_dir: Path) -> tuple[np.ndarray, dict[str, np.ndarray], float]:
@@ -170,6 +195,54 @@ def regular(wave: PaperWave, dp: float, tmax: float, runs: Path, along: tuple[fl
           f"{100 * k_error:+.1f} % against linear theory")
 
 
+def bichromatic(dp: float) -> None:
+    """A small wave beside a large one (BICHROMATIC), and each alone, from a first-order piston
+    in SPH and from the wave model's boundary (the nonlinear reference's settings): the
+    amplitudes at each gauge, fitted at the pair's frequencies, harmonics and sum and
+    difference over BICHROMATIC_WINDOW."""
+    runs = HERE / "runs"
+    for name, waves in BICHROMATIC.items():
+        f, a = (np.array(column) for column in zip(*waves, strict=True))
+        components = Components(f, np.zeros_like(f), a, np.zeros_like(f))
+        paddle = IrregularPaddle(components, WAVE1.depth, BICHROMATIC_RAMP)
+        runs.mkdir(exist_ok=True)
+        motion = runs / f"bichromatic_{name}.txt"
+        times = np.arange(0.0, BICHROMATIC_WINDOW[1] + 0.01, 0.005)
+        np.savetxt(motion, np.column_stack([times, paddle.displacement(times)]))
+        data = wave1_case(dp=dp, tmax=BICHROMATIC_WINDOW[1], length=10.0, damping_x0=6.0)
+        data["wavemaker"] = {"type": "series", "x": 0.0, "file": str(motion)}
+        data["gauges"] = [{"name": f"x{x:g}", "kind": "elevation", "x": x}
+                          for x in BICHROMATIC_GAUGES]
+        data["output"]["snapshot_interval"] = BICHROMATIC_WINDOW[1]
+        t, series, wall = run_resumable(validate_case(data), runs / f"bichromatic_dp{dp:g}_{name}")
+        incident = SpectralIncident(components, WAVE1.depth, REFERENCE_LAYERS, BICHROMATIC_RAMP)
+        flume = NonHydrostaticFlume(np.full(round(REFERENCE_FLUME / REFERENCE_DX), WAVE1.depth),
+                                    REFERENCE_DX, REFERENCE_LAYERS, incident,
+                                    sponge_width=REFERENCE_SPONGE)
+        model = flume.run(BICHROMATIC_WINDOW[1], BICHROMATIC_GAUGES, SAMPLE)
+        frequencies = sorted({*f, *(2 * f), *np.abs(f[:, None] + f[None, :]).ravel(),
+                              *np.abs(f[:, None] - f[None, :]).ravel()} - {0.0})
+        print(f"{name}: {', '.join(f'{fi:.3f} Hz {1000 * ai:g} mm' for fi, ai in waves)}; "
+              f"dp = {dp:g} m, {wall:.0f} s wall; amplitude [mm] SPH / wave model at")
+        for i, x in enumerate(BICHROMATIC_GAUGES):
+            sph = harmonic_amplitudes(t, series[f"x{x:g}_eta"], frequencies)
+            wm = harmonic_amplitudes(model["time"].values, model["eta"].values[:, i], frequencies)
+            print(f"  x = {x:g} m: " + ", ".join(f"{fi:.3f} Hz {1000 * s:.1f} / {1000 * w:.1f}"
+                                                 for fi, s, w in zip(frequencies, sph, wm,
+                                                                     strict=True)))
+
+
+def harmonic_amplitudes(t, eta, frequencies) -> np.ndarray:
+    """Least-squares amplitudes of eta at the given frequencies over BICHROMATIC_WINDOW (one
+    common period of them all, so the fit separates them exactly)."""
+    keep = (t >= BICHROMATIC_WINDOW[0]) & (t <= BICHROMATIC_WINDOW[1])
+    phase = 2 * np.pi * np.outer(t[keep], frequencies)
+    basis = np.column_stack([np.ones(keep.sum()), np.cos(phase), np.sin(phase)])
+    c = np.linalg.lstsq(basis, eta[keep], rcond=None)[0]
+    n = len(frequencies)
+    return np.hypot(c[1:n + 1], c[n + 1:])
+
+
 def band_energy(eta: np.ndarray, edges=SEA_BANDS) -> np.ndarray:
     """Periodogram energy of a record in each frequency band [m^2 s]."""
     f = np.fft.rfftfreq(len(eta), SAMPLE)
@@ -202,9 +275,10 @@ def irregular_run_dir(dp: float, order: int, tmax: float, hm0: float = HM0,
 
 def irregular(dp: float, order: int, tmax: float = 40.0, **options) -> None:
     case = irregular_case(dp, order, tmax, **options)
-    t, series, wall = run_resumable(case, irregular_run_dir(dp, order, tmax, **options))
+    run_dir = irregular_run_dir(dp, order, tmax, **options)
+    t, series, wall = run_resumable(case, run_dir)
     print(f"irregular Wave #1 {options}, order {order}, dp = {dp:g} m, {wall:.0f} s wall")
-    irregular_report(case, t, series)
+    irregular_report(case, t, series, nonlinear_reference(case, run_dir))
     other = irregular_run_dir(dp, 3 - order, tmax, **options)
     if (other / GAUGES).exists():
         runs = ((t, series), read_gauges(other))
@@ -215,12 +289,34 @@ def irregular(dp: float, order: int, tmax: float = 40.0, **options) -> None:
 def irregular_so_far(dp: float, order: int, tmax: float, end: float | None = None,
                      **options) -> None:
     """The report of an irregular run's record up to end, as far as it is written."""
-    t, series = read_gauges(irregular_run_dir(dp, order, tmax, **options))
+    run_dir = irregular_run_dir(dp, order, tmax, **options)
+    t, series = read_gauges(run_dir)
     keep = t <= (t[-1] if end is None else end)
     series = {name: values[keep] for name, values in series.items()}
     print(f"irregular Wave #1 {options}, order {order}, dp = {dp:g} m, the record to "
           f"{t[keep][-1]:.1f} s")
-    irregular_report(irregular_case(dp, order, tmax, **options), t[keep], series)
+    case = irregular_case(dp, order, tmax, **options)
+    irregular_report(case, t[keep], series, nonlinear_reference(case, run_dir))
+
+
+def nonlinear_reference(case, run_dir: Path) -> tuple[np.ndarray, dict[float, np.ndarray]]:
+    """The case's sea at its elevation gauges without SPH's numerics: the non-hydrostatic wave
+    model driven at x = 0 by the paddle's components (REFERENCE_LAYERS), to the case's tmax;
+    made once and kept in run_dir. Returns (t, {x: elevation})."""
+    path = run_dir / REFERENCE
+    if not path.exists():
+        paddle = make_paddle(case)
+        incident = SpectralIncident(paddle.components, paddle.depth, REFERENCE_LAYERS,
+                                    paddle.ramp_time, paddle.order,
+                                    paddle.min_difference_frequency)
+        flume = NonHydrostaticFlume(np.full(round(REFERENCE_FLUME / REFERENCE_DX), paddle.depth),
+                                    REFERENCE_DX, REFERENCE_LAYERS, incident,
+                                    sponge_width=REFERENCE_SPONGE)
+        xs = sorted(g.x for g in case.gauges if g.kind == "elevation")
+        flume.run(case.numerics.tmax, xs, SAMPLE)[["eta"]].to_netcdf(path)
+    with xr.open_dataset(path) as ds:
+        return ds["time"].values, {float(x): ds["eta"].values[:, i]
+                                   for i, x in enumerate(ds["x"].values)}
 
 
 def compare_orders(case, first, second) -> None:
@@ -243,30 +339,37 @@ def compare_orders(case, first, second) -> None:
               f"{1000 * (diff - parasitic).std():.2f} mm")
 
 
-def irregular_report(case, t: np.ndarray, series: dict[str, np.ndarray]) -> None:
-    """Hm0, Tp and band energies at WG1-3 against the target series; long waves at
-    LONG_WAVE_GAUGES against the bound wave and the bound + parasitic wave."""
+def irregular_report(case, t: np.ndarray, series: dict[str, np.ndarray],
+                     reference: tuple[np.ndarray, dict[float, np.ndarray]]) -> None:
+    """Hm0, Tp and band energies at WG1-3 against the target series and against the nonlinear
+    reference (`nonlinear_reference`); long waves at LONG_WAVE_GAUGES against the bound wave and
+    the bound + parasitic wave."""
     paddle = make_paddle(case)
     hm0 = case.wavemaker.hm0
     tmax = min(case.numerics.tmax, t[-1])  # a run still going has a shorter record
     sea = np.arange(SEA_FROM, tmax, SAMPLE)
-    measured_bands, target_bands = 0.0, 0.0
+
+    def records(x: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """(measured, target series, nonlinear reference) elevation at x over the window."""
+        return (np.interp(sea, t, series[elevation_name(x)]), paddle.elevation(x, sea),
+                np.interp(sea, reference[0], reference[1][x]))
+
+    bands = np.zeros((3, len(SEA_BANDS) - 1))
     for i, x in enumerate(WAVE1.gauges):
-        eta = np.interp(sea, t, series[f"wg{i + 1}_eta"])
-        target = paddle.elevation(x, sea)
-        p, q = (spectral_parameters(variance_spectrum(e, 1 / SAMPLE, method="periodogram"),
-                                    fmin=0.25, fmax=1.5) for e in (eta, target))
+        p, q, r = (spectral_parameters(variance_spectrum(e, 1 / SAMPLE, method="periodogram"),
+                                       fmin=0.25, fmax=1.5) for e in records(x))
         print(f"  WG{i + 1}, {sea[0]:.0f}-{tmax:.1f} s: Hm0 = {p.hm0:.4f} m "
               f"({100 * (p.hm0 / hm0 - 1):+.1f} % of {hm0:g} m; target series {q.hm0:.4f} m: "
-              f"{100 * (p.hm0 / q.hm0 - 1):+.1f} %), "
-              f"Tp = {p.tp_smoothed:.2f} s (target series {q.tp_smoothed:.2f} s)")
-        measured_bands = measured_bands + band_energy(eta)
-        target_bands = target_bands + band_energy(target)
-    incident_against_target(paddle, sea, t, series)
-    print("  energy measured / target series, WG1-3 together: " + ", ".join(
-        f"{lo:g}-{hi:g} Hz {m / tb:.3f} ({100 * tb / target_bands.sum():.0f} % of the energy)"
-        for lo, hi, m, tb in zip(SEA_BANDS[:-1], SEA_BANDS[1:], measured_bands, target_bands,
-                                 strict=True)))
+              f"{100 * (p.hm0 / q.hm0 - 1):+.1f} %; nonlinear reference {r.hm0:.4f} m: "
+              f"{100 * (p.hm0 / r.hm0 - 1):+.1f} %), Tp = {p.tp_smoothed:.2f} s (target series "
+              f"{q.tp_smoothed:.2f} s, nonlinear reference {r.tp_smoothed:.2f} s)")
+        bands += [band_energy(e) for e in records(x)]
+    incident_hm0(records)
+    measured, target, nonlinear = bands
+    print("  energy measured / target series / nonlinear reference, WG1-3 together: " + ", ".join(
+        f"{lo:g}-{hi:g} Hz {m / tb:.3f} / {m / nb:.3f} ({100 * tb / target.sum():.0f} % of the "
+        "target's energy)" for lo, hi, m, tb, nb in
+        zip(SEA_BANDS[:-1], SEA_BANDS[1:], measured, target, nonlinear, strict=True)))
     along_the_tank(case, paddle, sea, t, series)
     for x in long_wave_gauges(case):
         grid, low = measured_long_waves(paddle, t, series, x, tmax, case.domain.x_max)
@@ -279,21 +382,22 @@ def irregular_report(case, t: np.ndarray, series: dict[str, np.ndarray]) -> None
                           f"{1000 * (low - e).std():.2f} mm" for name, e in expected.items()))
 
 
-def incident_against_target(paddle: IrregularPaddle, sea: np.ndarray, t, series) -> None:
-    """Incident Hm0 (Mansard & Funke over WG1-3) against the target series' own: the tank's
-    reflection out of the comparison (in the paper's 15.5 m tank the damping zone's 3 % makes a
-    standing pattern along the tank). The target series is incident only; its Kr is what the
-    method reads into a short record of a random sea that has none."""
-    measured, target = (reflection_analysis(
-        np.array([record(x) for x in WAVE1.gauges]), WAVE1.gauges, 1 / SAMPLE, WAVE1.depth,
-        fmin=SEA_BANDS[0], fmax=INCIDENT_FMAX).attrs for record in
-        (lambda x: np.interp(sea, t, series[elevation_name(x)]),
-         lambda x: paddle.elevation(x, sea)))
+def incident_hm0(records) -> None:
+    """Incident Hm0 (Mansard & Funke over WG1-3) measured, of the target series and of the
+    nonlinear reference (records(x) gives the three at x): the tank's reflection out of the
+    comparison (in the paper's 15.5 m tank the damping zone's 3 % makes a standing pattern along
+    the tank). The other two are incident only; their Kr is what the method reads into a short
+    record of a random sea that has none."""
+    measured, target, nonlinear = (reflection_analysis(
+        np.array([records(x)[i] for x in WAVE1.gauges]), WAVE1.gauges, 1 / SAMPLE, WAVE1.depth,
+        fmin=SEA_BANDS[0], fmax=INCIDENT_FMAX).attrs for i in range(3))
     print(f"  incident (Mansard & Funke, WG1-3, {SEA_BANDS[0]:g}-{INCIDENT_FMAX:g} Hz): Hm0 = "
-          f"{measured['Hm0_incident']:.4f} m, target "
-          f"series {target['Hm0_incident']:.4f} m: "
-          f"{100 * (measured['Hm0_incident'] / target['Hm0_incident'] - 1):+.1f} %; "
-          f"Kr {measured['Kr']:.3f} (target series {target['Kr']:.3f})")
+          f"{measured['Hm0_incident']:.4f} m, target series {target['Hm0_incident']:.4f} m: "
+          f"{100 * (measured['Hm0_incident'] / target['Hm0_incident'] - 1):+.1f} %, nonlinear "
+          f"reference {nonlinear['Hm0_incident']:.4f} m: "
+          f"{100 * (measured['Hm0_incident'] / nonlinear['Hm0_incident'] - 1):+.1f} %; "
+          f"Kr {measured['Kr']:.3f} (target series {target['Kr']:.3f}, nonlinear reference "
+          f"{nonlinear['Kr']:.3f})")
 
 
 def along_the_tank(case, paddle: IrregularPaddle, sea: np.ndarray, t, series) -> None:
@@ -380,6 +484,8 @@ if __name__ == "__main__":
     if kind == "regular":
         regular(WAVE1, dp, float(sys.argv[3]) if len(sys.argv) > 3 else 16.0, HERE / "runs",
                 ALONG, **overrides_from(sys.argv[4:]))
+    elif kind == "bichromatic":
+        bichromatic(dp)
     elif kind in ("irregular", "irregular-so-far"):
         numbers = [float(a) for a in sys.argv[4:] if "=" not in a]
         scale = {k: float(v) for k, v in (a.split("=") for a in sys.argv[4:] if "=" in a)}
@@ -389,4 +495,5 @@ if __name__ == "__main__":
         run = irregular if kind == "irregular" else irregular_so_far
         run(dp, int(sys.argv[3]), *numbers, **scale)
     else:
-        sys.exit(f"run.py: unknown kind {kind!r}; use regular, irregular or irregular-so-far")
+        sys.exit(f"run.py: unknown kind {kind!r}; use regular, bichromatic, irregular or "
+                 "irregular-so-far")

@@ -107,8 +107,11 @@ SPH_LOSS_COEFH = 1.2  # the one value measured since the 2026-12-13 neighbour-se
 # components sit far below Hm0/dp, and SPH damps a wave more the smaller it is against dp (half
 # the sea at the same dp: 3.2 % per wavelength at the peak against 2.1 %). Measured on irregular
 # Wave #1 (JONSWAP, gamma 3.3, Tp 2 s, kgc): the incident Hm0 at WG1-3, 1.3-1.6 peak wavelengths
-# from the paddle, below the paddle's linear target series, as (Hm0/dp, deficit):
-SPH_IRREGULAR_HM0_DEFICIT = ((1.875, 0.080), (3.75, 0.064), (7.5, 0.058))
+# from the paddle, below the paddle's linear target series, as (Hm0/dp, deficit); over 8-22 s in
+# a 30 m tank, at Hm0/dp = 10 over 8-20 s in the paper's 15.5 m tank (at 7.5 the shorter window
+# gives 0.3 point less). About 1.5 points of it is the sea's own nonlinearity, not SPH: the
+# non-hydrostatic wave model driven by the same components is 1.5 % below the target there.
+SPH_IRREGULAR_HM0_DEFICIT = ((1.875, 0.080), (3.75, 0.064), (7.5, 0.058), (10.0, 0.048))
 
 
 def expected_height_loss(case: Case, length: float) -> list[tuple[str, str]]:
