@@ -201,11 +201,11 @@ def bichromatic(dp: float) -> None:
     amplitudes at each gauge, fitted at the pair's frequencies, harmonics and sum and
     difference over BICHROMATIC_WINDOW."""
     runs = HERE / "runs"
+    runs.mkdir(exist_ok=True)
     for name, waves in BICHROMATIC.items():
         f, a = (np.array(column) for column in zip(*waves, strict=True))
         components = Components(f, np.zeros_like(f), a, np.zeros_like(f))
         paddle = IrregularPaddle(components, WAVE1.depth, BICHROMATIC_RAMP)
-        runs.mkdir(exist_ok=True)
         motion = runs / f"bichromatic_{name}.txt"
         times = np.arange(0.0, BICHROMATIC_WINDOW[1] + 0.01, 0.005)
         np.savetxt(motion, np.column_stack([times, paddle.displacement(times)]))
@@ -215,11 +215,8 @@ def bichromatic(dp: float) -> None:
                           for x in BICHROMATIC_GAUGES]
         data["output"]["snapshot_interval"] = BICHROMATIC_WINDOW[1]
         t, series, wall = run_resumable(validate_case(data), runs / f"bichromatic_dp{dp:g}_{name}")
-        incident = SpectralIncident(components, WAVE1.depth, REFERENCE_LAYERS, BICHROMATIC_RAMP)
-        flume = NonHydrostaticFlume(np.full(round(REFERENCE_FLUME / REFERENCE_DX), WAVE1.depth),
-                                    REFERENCE_DX, REFERENCE_LAYERS, incident,
-                                    sponge_width=REFERENCE_SPONGE)
-        model = flume.run(BICHROMATIC_WINDOW[1], BICHROMATIC_GAUGES, SAMPLE)
+        model = wave_model_sea(components, BICHROMATIC_RAMP, BICHROMATIC_WINDOW[1],
+                               BICHROMATIC_GAUGES)
         frequencies = sorted({*f, *(2 * f), *np.abs(f[:, None] + f[None, :]).ravel(),
                               *np.abs(f[:, None] - f[None, :]).ravel()} - {0.0})
         print(f"{name}: {', '.join(f'{fi:.3f} Hz {1000 * ai:g} mm' for fi, ai in waves)}; "
@@ -300,23 +297,39 @@ def irregular_so_far(dp: float, order: int, tmax: float, end: float | None = Non
 
 
 def nonlinear_reference(case, run_dir: Path) -> tuple[np.ndarray, dict[float, np.ndarray]]:
-    """The case's sea at its elevation gauges without SPH's numerics: the non-hydrostatic wave
-    model driven at x = 0 by the paddle's components (REFERENCE_LAYERS), to the case's tmax;
-    made once and kept in run_dir. Returns (t, {x: elevation})."""
+    """The case's sea at its elevation gauges without SPH's numerics (`wave_model_sea` of the
+    paddle's components), to the case's tmax; made once and kept in run_dir, remade when the
+    REFERENCE settings have changed. Returns (t, {x: elevation})."""
     path = run_dir / REFERENCE
+    settings = {"layers": REFERENCE_LAYERS, "dx": REFERENCE_DX, "flume": REFERENCE_FLUME,
+                "sponge": REFERENCE_SPONGE}
+    if path.exists():
+        with xr.open_dataset(path) as ds:
+            stale = {k: ds.attrs.get(k) for k in settings} != settings
+        if stale:
+            path.unlink()
     if not path.exists():
         paddle = make_paddle(case)
-        incident = SpectralIncident(paddle.components, paddle.depth, REFERENCE_LAYERS,
-                                    paddle.ramp_time, paddle.order,
-                                    paddle.min_difference_frequency)
-        flume = NonHydrostaticFlume(np.full(round(REFERENCE_FLUME / REFERENCE_DX), paddle.depth),
-                                    REFERENCE_DX, REFERENCE_LAYERS, incident,
-                                    sponge_width=REFERENCE_SPONGE)
         xs = sorted(g.x for g in case.gauges if g.kind == "elevation")
-        flume.run(case.numerics.tmax, xs, SAMPLE)[["eta"]].to_netcdf(path)
+        sea = wave_model_sea(paddle.components, paddle.ramp_time, case.numerics.tmax, xs,
+                             paddle.order, paddle.min_difference_frequency)
+        sea.attrs.update(settings)
+        sea.to_netcdf(path)
     with xr.open_dataset(path) as ds:
         return ds["time"].values, {float(x): ds["eta"].values[:, i]
                                    for i, x in enumerate(ds["x"].values)}
+
+
+def wave_model_sea(components: Components, ramp_time: float, tmax: float, xs, order: int = 1,
+                   min_difference_frequency: float = 0.0) -> xr.Dataset:
+    """The elevation at xs [m] to tmax of the sea of these components on Wave #1's depth, from
+    the non-hydrostatic wave model driven at x = 0 (the REFERENCE settings)."""
+    incident = SpectralIncident(components, WAVE1.depth, REFERENCE_LAYERS, ramp_time, order,
+                                min_difference_frequency)
+    flume = NonHydrostaticFlume(np.full(round(REFERENCE_FLUME / REFERENCE_DX), WAVE1.depth),
+                                REFERENCE_DX, REFERENCE_LAYERS, incident,
+                                sponge_width=REFERENCE_SPONGE)
+    return flume.run(tmax, xs, SAMPLE)[["eta"]]
 
 
 def compare_orders(case, first, second) -> None:
