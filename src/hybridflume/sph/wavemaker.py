@@ -162,12 +162,13 @@ def irregular_hm0_deficit(resolution: float, gradient: str) -> str:
     if gradient != "kgc":
         return (f"not measured for an irregular sea with the {gradient} pressure gradient; with "
                 f"kgc its Hm0 is {100 * SPH_IRREGULAR_HM0_DEFICIT[-1][1]:g} % or more below the "
-                "target 1.3-1.6 peak wavelengths out (validation/wave1)")
+                "linear target 1.3-1.6 peak wavelengths out (validation/wave1)")
     if finest is None:
         return (f"not measured below Hm0/dp = {coarsest[0]:g}, where Hm0 is "
-                f"{100 * coarsest[1]:g} % below the target 1.3-1.6 peak wavelengths out "
+                f"{100 * coarsest[1]:g} % below the linear target 1.3-1.6 peak wavelengths out "
                 f"(validation/wave1); at Hm0/dp = {resolution:.1f} expect more: refine dp")
     at, deficit = finest
-    return (f"Hm0 about {100 * deficit:g} % below the paddle's target 1.3-1.6 peak wavelengths "
-            f"out (measured at Hm0/dp = {at:g}, validation/wave1; the shorter components lose "
+    return (f"Hm0 about {100 * deficit:g} % below the paddle's linear target 1.3-1.6 peak "
+            f"wavelengths out (measured at Hm0/dp = {at:g} on Wave #1's sea, validation/wave1, "
+            "about 1.5 points of it the sea's own nonlinearity; the shorter components lose "
             "most), more further along")
