@@ -362,21 +362,19 @@ def irregular_report(case, t: np.ndarray, series: dict[str, np.ndarray],
     tmax = min(case.numerics.tmax, t[-1])  # a run still going has a shorter record
     sea = np.arange(SEA_FROM, tmax, SAMPLE)
 
-    def records(x: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """(measured, target series, nonlinear reference) elevation at x over the window."""
-        return (np.interp(sea, t, series[elevation_name(x)]), paddle.elevation(x, sea),
-                np.interp(sea, reference[0], reference[1][x]))
-
+    # (measured, target series, nonlinear reference) elevation at each of WG1-3 over the window
+    records = {x: (np.interp(sea, t, series[elevation_name(x)]), paddle.elevation(x, sea),
+                   np.interp(sea, reference[0], reference[1][x])) for x in WAVE1.gauges}
     bands = np.zeros((3, len(SEA_BANDS) - 1))
     for i, x in enumerate(WAVE1.gauges):
         p, q, r = (spectral_parameters(variance_spectrum(e, 1 / SAMPLE, method="periodogram"),
-                                       fmin=0.25, fmax=1.5) for e in records(x))
+                                       fmin=0.25, fmax=1.5) for e in records[x])
         print(f"  WG{i + 1}, {sea[0]:.0f}-{tmax:.1f} s: Hm0 = {p.hm0:.4f} m "
               f"({100 * (p.hm0 / hm0 - 1):+.1f} % of {hm0:g} m; target series {q.hm0:.4f} m: "
               f"{100 * (p.hm0 / q.hm0 - 1):+.1f} %; nonlinear reference {r.hm0:.4f} m: "
               f"{100 * (p.hm0 / r.hm0 - 1):+.1f} %), Tp = {p.tp_smoothed:.2f} s (target series "
               f"{q.tp_smoothed:.2f} s, nonlinear reference {r.tp_smoothed:.2f} s)")
-        bands += [band_energy(e) for e in records(x)]
+        bands += [band_energy(e) for e in records[x]]
     incident_hm0(records)
     measured, target, nonlinear = bands
     print("  energy measured / target series / nonlinear reference, WG1-3 together: " + ", ".join(
@@ -395,14 +393,14 @@ def irregular_report(case, t: np.ndarray, series: dict[str, np.ndarray],
                           f"{1000 * (low - e).std():.2f} mm" for name, e in expected.items()))
 
 
-def incident_hm0(records) -> None:
+def incident_hm0(records: dict[float, tuple[np.ndarray, np.ndarray, np.ndarray]]) -> None:
     """Incident Hm0 (Mansard & Funke over WG1-3) measured, of the target series and of the
-    nonlinear reference (records(x) gives the three at x): the tank's reflection out of the
+    nonlinear reference (records[x], the three at gauge x): the tank's reflection out of the
     comparison (in the paper's 15.5 m tank the damping zone's 3 % makes a standing pattern along
     the tank). The other two are incident only; their Kr is what the method reads into a short
     record of a random sea that has none."""
     measured, target, nonlinear = (reflection_analysis(
-        np.array([records(x)[i] for x in WAVE1.gauges]), WAVE1.gauges, 1 / SAMPLE, WAVE1.depth,
+        np.array([records[x][i] for x in WAVE1.gauges]), WAVE1.gauges, 1 / SAMPLE, WAVE1.depth,
         fmin=SEA_BANDS[0], fmax=INCIDENT_FMAX).attrs for i in range(3))
     print(f"  incident (Mansard & Funke, WG1-3, {SEA_BANDS[0]:g}-{INCIDENT_FMAX:g} Hz): Hm0 = "
           f"{measured['Hm0_incident']:.4f} m, target series {target['Hm0_incident']:.4f} m: "
