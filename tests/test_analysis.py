@@ -12,7 +12,7 @@ from hybridflume.analysis.reflection import (
     envelope_reflection,
     reflection_analysis,
 )
-from hybridflume.analysis.spectral import spectral_parameters, variance_spectrum
+from hybridflume.analysis.spectral import harmonic_fit, spectral_parameters, variance_spectrum
 from hybridflume.analysis.taylor import taylor_statistics
 from hybridflume.analysis.zero_crossing import exceedance, individual_waves, wave_statistics
 from hybridflume.waves.dispersion import wavenumber
@@ -103,6 +103,27 @@ def test_spectral_moments_of_a_synthetic_jonswap_series():
     assert p.tp_smoothed == pytest.approx(2.0, rel=0.05)
     welch = spectral_parameters(variance_spectrum(eta, FS, "welch", nperseg=1024))
     assert welch.hm0 == pytest.approx(p.hm0, rel=0.03)
+
+
+def test_harmonic_fit_recovers_components_closer_than_the_periodogram_bins():
+    # 0.50 and 0.55 Hz over 10 s: one periodogram bin (0.1 Hz) apart at most, no whole periods
+    # of 0.55 Hz; the fit has the mean and both frequencies in its basis, so it is exact.
+    t = np.arange(0.0, 10.0, 0.02)
+    frequencies = np.array([0.5, 0.55, 1.0])
+    amplitude, phase = np.array([0.04, 0.01, 0.005]), np.array([0.3, -2.0, 1.2])
+    waves = amplitude * np.cos(2 * np.pi * np.outer(t, frequencies) - phase)
+    eta = 0.02 + waves.sum(axis=1)
+    a, phi = harmonic_fit(t, eta, frequencies)
+    np.testing.assert_allclose(a, amplitude, rtol=1e-9)
+    np.testing.assert_allclose(phi, phase, atol=1e-9)
+    # Several records as columns: each fitted alone (the second is the first shifted by 1 s).
+    records = np.column_stack([eta, np.interp(t + 1.0, t, eta, right=np.nan)])
+    a2, phi2 = harmonic_fit(t[:-50], records[:-50], frequencies)
+    assert a2.shape == (3, 2)
+    np.testing.assert_allclose(a2[:, 0], amplitude, rtol=1e-9)
+    np.testing.assert_allclose(a2[:, 1], amplitude, rtol=1e-9)
+    shift = phi2[:, 1] - (phase - 2 * np.pi * frequencies * 1.0)
+    np.testing.assert_allclose(np.cos(shift), 1.0, atol=1e-12)
 
 
 def test_zero_crossing_of_a_known_sum_of_sines():

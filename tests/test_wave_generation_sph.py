@@ -15,6 +15,7 @@ import numpy as np
 import pytest
 
 from hybridflume.analysis.reflection import reflection_analysis
+from hybridflume.analysis.spectral import harmonic_fit
 from hybridflume.analysis.taylor import taylor_statistics
 from hybridflume.analysis.zero_crossing import individual_waves
 from hybridflume.case.schema import validate_case
@@ -98,15 +99,12 @@ class StreamFunctionWave:
 
 def first_harmonic(t, records, window, period: float = WAVE1.period
                    ) -> tuple[np.ndarray, np.ndarray]:
-    """Amplitude and phase of the first harmonic of each record, least squares with the mean and
-    the second harmonic over a window of whole periods."""
+    """Amplitude and phase of the first harmonic of each record, fitted with the mean and the
+    second harmonic over a window of whole periods."""
     grid = np.arange(*window, SAMPLE)
-    w = 2 * np.pi / period
-    basis = np.column_stack([np.cos(w * grid), np.sin(w * grid), np.ones_like(grid),
-                             np.cos(2 * w * grid), np.sin(2 * w * grid)])
-    coef = np.array([np.linalg.lstsq(basis, np.interp(grid, t, r), rcond=None)[0]
-                     for r in records])
-    return np.hypot(coef[:, 0], coef[:, 1]), np.arctan2(coef[:, 1], coef[:, 0])
+    amplitude, phase = harmonic_fit(grid, np.column_stack([np.interp(grid, t, r) for r in records]),
+                                    [1 / period, 2 / period])
+    return amplitude[0], phase[0]
 
 
 NEAR = (1.0, 2.0, 3.0)

@@ -4,6 +4,7 @@ import numpy as np
 import pytest
 
 from hybridflume import _core
+from hybridflume.analysis.spectral import harmonic_fit
 from hybridflume.waves.dispersion import wavenumber
 from hybridflume.waves2dv import NonHydrostaticFlume, RegularIncident
 
@@ -81,15 +82,12 @@ def test_generated_regular_wave_height_and_absorbing_sponge():
     late = ds.sel(time=slice(12 * period, 20 * period))
     omega = 2 * np.pi / period
     t = late["time"].values
-    basis = np.column_stack([np.cos(omega * t), np.sin(omega * t)])
-    coef = np.array([np.linalg.lstsq(basis, late["eta"].values[:, p], rcond=None)[0]
-                     for p in range(len(gauges))])
-    heights = 2 * np.hypot(coef[:, 0], coef[:, 1])
+    amplitude, phase = harmonic_fit(t, late["eta"].values, [1 / period])
+    heights = 2 * amplitude[0]
     assert np.mean(heights) == pytest.approx(H, rel=0.02)
     # A partial standing wave would modulate the height along x by 2 Kr.
     assert (heights.max() - heights.min()) / np.mean(heights) < 0.02
-    phase = np.unwrap(np.arctan2(coef[:, 1], coef[:, 0]))
-    k_model = np.polyfit(gauges, phase, 1)[0]
+    k_model = np.polyfit(gauges, np.unwrap(phase[0]), 1)[0]
     assert k_model == pytest.approx(wavenumber(omega, D), rel=0.01)
     # The surface moves with the vertical velocity there (kinematic condition, linear waves).
     deta = np.gradient(late["eta"].values[:, 10], t)

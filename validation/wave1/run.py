@@ -51,7 +51,11 @@ import xarray as xr
 HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE.parents[1] / "tests"))
 from hybridflume.analysis.reflection import reflection_analysis  # noqa: E402
-from hybridflume.analysis.spectral import spectral_parameters, variance_spectrum  # noqa: E402
+from hybridflume.analysis.spectral import (  # noqa: E402
+    harmonic_fit,
+    spectral_parameters,
+    variance_spectrum,
+)
 from hybridflume.analysis.zero_crossing import individual_waves  # noqa: E402
 from hybridflume.case.schema import validate_case  # noqa: E402
 from hybridflume.io.checkpoint import CHECKPOINT  # noqa: E402
@@ -233,11 +237,7 @@ def harmonic_amplitudes(t, eta, frequencies) -> np.ndarray:
     """Least-squares amplitudes of eta at the given frequencies over BICHROMATIC_WINDOW (one
     common period of them all, so the fit separates them exactly)."""
     keep = (t >= BICHROMATIC_WINDOW[0]) & (t <= BICHROMATIC_WINDOW[1])
-    phase = 2 * np.pi * np.outer(t[keep], frequencies)
-    basis = np.column_stack([np.ones(keep.sum()), np.cos(phase), np.sin(phase)])
-    c = np.linalg.lstsq(basis, eta[keep], rcond=None)[0]
-    n = len(frequencies)
-    return np.hypot(c[1:n + 1], c[n + 1:])
+    return harmonic_fit(t[keep], eta[keep], frequencies)[0]
 
 
 def band_energy(eta: np.ndarray, edges=SEA_BANDS) -> np.ndarray:

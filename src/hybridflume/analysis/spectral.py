@@ -6,6 +6,9 @@ Moments m_n = int f^n S(f) df over the analysed band (Holthuijsen 2007, section 
   Tp = 1 / the frequency of the spectral peak; the smoothed Tp is the vertex of the parabola
   through the peak band and its neighbours of the spectrum smoothed over 3 bands.
 Spectra: one-sided, Welch (Hann windows, 50 % overlap) or the plain periodogram (scipy.signal).
+Harmonic fit: amplitudes and phases at given frequencies by least squares, which separates
+components exactly over a record holding whole periods of each, and still closely over records
+too short for the periodogram's bins to part them.
 """
 
 from __future__ import annotations
@@ -68,3 +71,14 @@ def spectral_parameters(spectrum: xr.DataArray, fmin: float = 0.0,
         hm0=4 * np.sqrt(m[0]), tp=1 / f[i], tp_smoothed=1 / f_peak, tm_10=m[-1] / m[0],
         tm01=m[0] / m[1], tm02=np.sqrt(m[0] / m[2]),
         width=float(np.sqrt(max(m[0] * m[2] / m[1] ** 2 - 1, 0.0))))
+
+
+def harmonic_fit(t, eta, frequencies) -> tuple[np.ndarray, np.ndarray]:
+    """Amplitudes a_j and phases phi_j of eta(t) = mean + sum_j a_j cos(2 pi f_j t - phi_j) [rad],
+    least squares with the mean. eta is one record (len(t),) or several as columns
+    (len(t), n): the results then have shape (len(frequencies), n)."""
+    phase = 2 * np.pi * np.outer(np.asarray(t, dtype=float), np.atleast_1d(frequencies))
+    basis = np.column_stack([np.cos(phase), np.sin(phase), np.ones(len(phase))])
+    coef = np.linalg.lstsq(basis, np.asarray(eta, dtype=float), rcond=None)[0]
+    n = phase.shape[1]
+    return np.hypot(coef[:n], coef[n:2 * n]), np.arctan2(coef[n:2 * n], coef[:n])
