@@ -33,12 +33,13 @@ def test_correction_inverts_the_lattice_sums_inside_and_at_the_surface():
     a = model.fluid()
     h = model.params.h
     # Out of the surface's reach M is the full lattice sum, 0.994 I for Wendland C2 at
-    # h/dp = 1.7 (walls and bed are particles too, so no other support is truncated).
+    # h/dp = 1.7 (walls and bed are particles too, so no other support is truncated): within
+    # what disorder alone makes of M, so B is the identity there, not M's inverse.
     inside = a["z"] < -2 * h
     mxx, mzz = lattice_correction_sums(1.2, lower_half=False)
-    assert np.abs(a["bxx"][inside] - 1 / mxx).max() < 3e-3
-    assert np.abs(a["bzz"][inside] - 1 / mzz).max() < 3e-3
-    assert np.abs(a["bxz"][inside]).max() < 3e-3
+    assert min(mxx, mzz) > 0.99
+    for key, value in (("bxx", 1.0), ("bzz", 1.0), ("bxz", 0.0)):
+        assert np.array_equal(a[key][inside], np.full(inside.sum(), value, np.float32)), key
     # The top row has half a support: M = diag(0.71, 0.50), whose smallest eigenvalue is above
     # the blend's 0.4, so B is its full inverse, doubling the vertical gradient there (away from
     # the corners, where the wall particles stand at the DBC's own spacing).

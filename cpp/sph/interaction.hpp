@@ -80,13 +80,26 @@ struct CorrectionSums {
 // neighbour-search fix; validation/standing_wave): the blend 0.2-0.4 lost 5.2 % per period,
 // 0.4-0.6 5.6 %, 0.75-0.95 7.2 %, no correction 8.8 %, and 0-0.2 (correcting the surface
 // particles fully) 6.2 %.
+//
+// In the interior it is blended out too, w falling from 1 at lambda = 0.96 to 0 at 0.985. There
+// M departs from I only by the particles' disorder (lambda 0.987-1.0 below z = -0.15 m in Wave #1
+// at dp 0.04 m after 21 s), and correcting that noise under the large hydrostatic pressure gives
+// a force of order P div(B) that is neither central nor conservative: in the standing wave at
+// alpha = 0 the fluid then gained energy (0.04 of the wave's over 3 periods where the standard
+// form lost 0.15), and in long flume runs it grew eddies 0.5-1 m across (validation/wave1,
+// interior.py: rms bin-mean w departure at z = -0.3 m 9 mm/s at 12 s, 27 mm/s at 21 s; with
+// this interior blend 13 and 14 mm/s, as with the standard form). The band keeps the correction
+// on the layers near the surface, where M departs from I by the support's truncation.
 constexpr float KGC_LAMBDA_OFF = 0.2f, KGC_LAMBDA_FULL = 0.4f;
+constexpr float KGC_NOISE_FULL = 0.96f, KGC_NOISE_OFF = 0.985f;
 
 HF_HD void set_correction(const CorrectionSums& m, float& bxx, float& bxz, float& bzz) {
     const float det = m.mxx * m.mzz - m.mxz * m.mxz;
     const float half_tr = 0.5f * (m.mxx + m.mzz);
     const float lambda = half_tr - sqrtf(fmaxf(half_tr * half_tr - det, 0.0f));
-    float w = (lambda - KGC_LAMBDA_OFF) / (KGC_LAMBDA_FULL - KGC_LAMBDA_OFF);
+    const float rise = (lambda - KGC_LAMBDA_OFF) / (KGC_LAMBDA_FULL - KGC_LAMBDA_OFF);
+    const float fall = (KGC_NOISE_OFF - lambda) / (KGC_NOISE_OFF - KGC_NOISE_FULL);
+    float w = fminf(rise, fall);
     w = w < 0.0f ? 0.0f : (w > 1.0f ? 1.0f : w);
     const float wd = w > 0.0f ? w / det : 0.0f;
     bxx = wd * m.mzz + (1.0f - w);

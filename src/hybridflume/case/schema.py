@@ -57,8 +57,9 @@ class Numerics(_Strict):
     densitydt: Literal["fourtakas", "molteni", "none"] = "fourtakas"
     densitydt_value: float = Field(0.1, ge=0, le=1.0, description="density diffusion delta")
     pressure_gradient: Literal["kgc", "standard"] = Field(
-        "kgc", description="kgc: kernel-gradient-corrected pressure term (Wave #1 loses 2 % of "
-        "its height per wavelength instead of 3.5 %); standard: DualSPHysics' form, 20 % cheaper")
+        "kgc", description="kgc: kernel-gradient-corrected pressure term in the layers near the "
+        "free surface (Wave #1 at dp 0.04 m loses 2.0 % of its height per wavelength instead of "
+        "3.3 %); standard: DualSPHysics' form, 20 % cheaper")
     integrator: Literal["symplectic", "verlet"] = "symplectic"
     verlet_steps: int = Field(40, ge=1, description="Verlet: Euler step every N steps")
     rho0: float = Field(1000.0, gt=0, description="reference density [kg/m^3]")
