@@ -118,9 +118,12 @@ def test_wave1_generation_phase_and_damping_reflection():
     t, series, _ = run_gauges(validate_case(data))
     window = (WAVE1.developed_from, 14.0)
     # Madsen's paddle makes a first harmonic of H/2 (its crest-to-trough height is then 3-5 %
-    # above H at this Ursell number: the third-order part 2nd-order theory leaves out).
+    # above H at this Ursell number: the third-order part 2nd-order theory leaves out). Each
+    # gauge also carries the partial standing wave of the damping zone's 3 % reflection, whose
+    # period L/2 = 2.3 m the three gauges span, so their mean is the paddle's check.
     amplitude, _ = first_harmonic(t, [series[f"near{x:g}_eta"] for x in NEAR], window)
-    assert amplitude == pytest.approx(H / 2, rel=0.04), amplitude
+    assert amplitude.mean() == pytest.approx(H / 2, rel=0.04), amplitude
+    assert amplitude == pytest.approx(H / 2, rel=0.05), amplitude
     # The criteria at WG1-3: heights within 5 % of H, and the paper's Taylor targets
     # (R >= 0.97, E'n <= 0.25, std_n >= 0.85) for elevation and velocity, here against the fully
     # nonlinear wave of H and T, whose wavelength the SPH wave has (Stokes 2nd order's linear
