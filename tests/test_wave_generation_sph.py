@@ -120,7 +120,7 @@ def test_wave1_generation_phase_and_damping_reflection():
     # Madsen's paddle makes a first harmonic of H/2 (its crest-to-trough height is then 3-5 %
     # above H at this Ursell number: the third-order part 2nd-order theory leaves out). Each
     # gauge also carries the partial standing wave of the damping zone's 3 % reflection, whose
-    # period L/2 = 2.3 m the three gauges span, so their mean is the paddle's check.
+    # period L/2 = 2.3 m the three gauges nearly span, so their mean is the paddle's check.
     amplitude, _ = first_harmonic(t, [series[f"near{x:g}_eta"] for x in NEAR], window)
     assert amplitude.mean() == pytest.approx(H / 2, rel=0.04), amplitude
     assert amplitude == pytest.approx(H / 2, rel=0.05), amplitude
