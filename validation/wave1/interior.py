@@ -12,12 +12,12 @@ Fenton, raschii) at their own positions and that instant. The departures are ave
 BIN-wide bins in x (about 30 particles each at dp = 0.04 m: the mean divides particle noise by
 five or more, a coherent eddy it keeps); printed is the rms of the bin means of u and w, beside
 the wave's own std of w there for scale. The run goes into runs/interior_... beside this
-script; running the same command again reports it without running it.
+script; running the same command again continues a killed run, or reports a finished one
+without running it.
 """
 
 from __future__ import annotations
 
-import re
 import sys
 from pathlib import Path
 
@@ -25,13 +25,12 @@ import numpy as np
 
 HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE.parents[1] / "tests"))
-from run import overrides_from  # noqa: E402
+from run import overrides_from, run_name, run_resumable  # noqa: E402
 
 from hybridflume.case.geometry import FLUID  # noqa: E402
 from hybridflume.case.schema import validate_case  # noqa: E402
-from hybridflume.io.rundir import SERIES  # noqa: E402
 from hybridflume.io.vtk import read_vtp  # noqa: E402
-from hybridflume.sph.run import SPHRun  # noqa: E402
+from hybridflume.report.html import snapshot_list  # noqa: E402
 from test_wave_generation_sph import StreamFunctionWave  # noqa: E402
 
 from conftest import WAVE1, wave1_case  # noqa: E402
@@ -42,13 +41,6 @@ LEVELS = (-0.3, -0.45)  # [m]: 0.36 and 0.21 m above the bed (VG is at -0.26 m)
 LEVEL_HALF_WIDTH = 0.04  # [m]
 X_RANGE = (1.0, 10.5)  # [m]: off the paddle, up to the damping zone (11 m)
 BIN = 0.5  # [m]
-
-
-def snapshots(run_dir: Path) -> list[tuple[float, Path]]:
-    """(time, file) of each snapshot a run has written."""
-    text = (run_dir / SERIES).read_text()
-    return [(float(t), run_dir / f) for t, f in
-            re.findall(r'timestep="([^"]+)" part="0" file="([^"]+)"', text)]
 
 
 def bin_mean_departures(snapshot: dict, t: float, wave: StreamFunctionWave, level: float
@@ -73,17 +65,16 @@ def bin_mean_departures(snapshot: dict, t: float, wave: StreamFunctionWave, leve
 def interior(dp: float, tmax: float, **numerics) -> None:
     data = wave1_case(dp=dp, tmax=tmax, **numerics)
     data["output"]["snapshot_interval"] = SNAPSHOT_EVERY
-    name = "_".join([f"interior_dp{dp:g}_t{tmax:g}"] + [f"{k}{v:g}" if isinstance(v, float)
-                                                         else f"{k}{v}"
-                                                         for k, v in sorted(numerics.items())])
-    run_dir = HERE / "runs" / name
-    if not (run_dir / SERIES).exists() or snapshots(run_dir)[-1][0] < tmax - 1e-6:
-        SPHRun(validate_case(data), run_dir, overwrite=True).run()
+    run_dir = HERE / "runs" / run_name(f"interior_dp{dp:g}_t{tmax:g}", numerics)
+    written = snapshot_list(run_dir)
+    if not written or written[-1][0] < tmax - 1e-6:
+        run_resumable(validate_case(data), run_dir)
+        written = snapshot_list(run_dir)
     wave = StreamFunctionWave(WAVE1)
     print(f"Wave #1, dp = {dp:g} m {numerics}: rms of the {BIN:g} m bin means of the departure "
           f"from the stream-function wave [mm/s], x = {X_RANGE[0]:g}-{X_RANGE[1]:g} m")
     print("  t [s] | " + " | ".join(f"z = {z:g} m: u, w (wave's std w)" for z in LEVELS))
-    for t, path in snapshots(run_dir):
+    for t, path in written:
         if t < FROM - 1e-6:
             continue
         snapshot = read_vtp(path)

@@ -152,15 +152,20 @@ def overrides_from(words: list[str]) -> dict:
     return overrides
 
 
+def run_name(prefix: str, numerics: dict) -> str:
+    """A run directory's name: prefix and the [numerics] overrides, so each set has its own."""
+    return "_".join([prefix] + [f"{k}{v:g}" if isinstance(v, float) else f"{k}{v}"
+                                for k, v in sorted(numerics.items())])
+
+
 def regular(wave: PaperWave, dp: float, tmax: float, runs: Path, along: tuple[float, ...],
             **numerics) -> None:
     """Run (or continue) one regular PaperWave at dp and print its report."""
     data = paper_wave_case(wave, dp=dp, tmax=tmax, **numerics)
     data["gauges"] += [{"name": f"x{x:g}", "kind": "elevation", "x": x} for x in along]
     data["output"]["snapshot_interval"] = tmax  # the gauges are what is analysed
-    name = "_".join([f"regular_dp{dp:g}"] + [f"{k}{v:g}" if isinstance(v, float) else f"{k}{v}"
-                                             for k, v in sorted(numerics.items())])
-    t, series, wall = run_resumable(validate_case(data), runs / name)
+    t, series, wall = run_resumable(validate_case(data), runs / run_name(f"regular_dp{dp:g}",
+                                                                         numerics))
     periods = int((tmax - wave.developed_from) // wave.period)
     window = (tmax - wave.period * periods, tmax)
     report = wave_report(t, series, window, wave)
