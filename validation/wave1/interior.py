@@ -43,16 +43,16 @@ X_RANGE = (1.0, 10.5)  # [m]: off the paddle, up to the damping zone (11 m)
 BIN = 0.5  # [m]
 
 
-def bin_mean_departures(snapshot: dict, t: float, wave: StreamFunctionWave, level: float
-                        ) -> tuple[float, float, float]:
+def bin_mean_departures(snapshot: dict, t: float, wave: StreamFunctionWave, level: float,
+                        x_range: tuple[float, float] = X_RANGE) -> tuple[float, float, float]:
     """rms over the bins of the bin-mean departure of u and of w from the wave, and the wave's
-    std of w, at one level [m/s]."""
+    std of w, at one level, x in x_range [m/s]."""
     x, z = snapshot["x"], snapshot["z"]
     keep = ((snapshot["type"] == FLUID) & (np.abs(z - level) < LEVEL_HALF_WIDTH)
-            & (x > X_RANGE[0]) & (x < X_RANGE[1]))
+            & (x > x_range[0]) & (x < x_range[1]))
     u_wave, w_wave = wave.velocity(x[keep], z[keep], t)
     velocity = snapshot["velocity"][keep]
-    edges = np.arange(X_RANGE[0], X_RANGE[1] + 1e-9, BIN)
+    edges = np.arange(x_range[0], x_range[1] + 1e-9, BIN)
     bins = np.digitize(x[keep], edges) - 1
     rms = []
     for departure in (velocity[:, 0] - u_wave, velocity[:, 1] - w_wave):
