@@ -159,13 +159,14 @@ def run_name(prefix: str, numerics: dict) -> str:
 
 
 def regular(wave: PaperWave, dp: float, tmax: float, runs: Path, along: tuple[float, ...],
-            **numerics) -> None:
-    """Run (or continue) one regular PaperWave at dp and print its report."""
+            **numerics) -> Path:
+    """Run (or continue) one regular PaperWave at dp, print its report and return its run
+    directory."""
     data = paper_wave_case(wave, dp=dp, tmax=tmax, **numerics)
     data["gauges"] += [{"name": f"x{x:g}", "kind": "elevation", "x": x} for x in along]
     data["output"]["snapshot_interval"] = tmax  # the gauges are what is analysed
-    t, series, wall = run_resumable(validate_case(data), runs / run_name(f"regular_dp{dp:g}",
-                                                                         numerics))
+    run_dir = runs / run_name(f"regular_dp{dp:g}", numerics)
+    t, series, wall = run_resumable(validate_case(data), run_dir)
     periods = int((tmax - wave.developed_from) // wave.period)
     window = (tmax - wave.period * periods, tmax)
     report = wave_report(t, series, window, wave)
@@ -202,6 +203,7 @@ def regular(wave: PaperWave, dp: float, tmax: float, runs: Path, along: tuple[fl
                                               zip(xs, amplitude, strict=True)))
     print(f"  first harmonic decay {100 * decay:.1f} % per wavelength; wavenumber "
           f"{100 * k_error:+.1f} % against linear theory")
+    return run_dir
 
 
 def bichromatic(dp: float) -> None:

@@ -27,8 +27,8 @@ import numpy as np
 HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE.parents[1] / "tests"))
 sys.path.insert(0, str(HERE.parent / "wave1"))
-from interior import bin_mean_departures  # noqa: E402
-from run import overrides_from, read_gauges, regular, run_name  # noqa: E402
+from interior import BIN, bin_mean_departures  # noqa: E402
+from run import overrides_from, read_gauges, regular  # noqa: E402
 
 from hybridflume.io.vtk import read_vtp  # noqa: E402
 from hybridflume.report.html import snapshot_list  # noqa: E402
@@ -69,12 +69,14 @@ def interior_report(wave: PaperWave, run_dir: Path, tmax: float) -> None:
           f"mm/s half range; eta {1e3 * wave.height / 2:.0f} mm)")
     t_end, path = snapshot_list(run_dir)[-1]
     snapshot = read_vtp(path)
-    print(f"  at t = {t_end:g} s, rms of the 0.5 m bin means of the departure from the "
-          f"stream-function wave, x = {INTERIOR_X[0]:g}-{INTERIOR_X[1]:g} m [mm/s]: " + "; ".join(
-              f"z = {z:g} m: u {1e3 * du:.1f}, w {1e3 * dw:.1f} (wave's std w {1e3 * sw:.1f})"
-              for z, (du, dw, sw) in ((z, bin_mean_departures(snapshot, t_end, theory, z,
-                                                               INTERIOR_X))
-                                      for z in INTERIOR_LEVELS)))
+    cells = []
+    for z in INTERIOR_LEVELS:
+        du, dw, sw = bin_mean_departures(snapshot, t_end, theory, z, INTERIOR_X)
+        cells.append(f"z = {z:g} m: u {1e3 * du:.1f}, w {1e3 * dw:.1f} (wave's std w "
+                     f"{1e3 * sw:.1f})")
+    print(f"  at t = {t_end:g} s, rms of the {BIN:g} m bin means of the departure from the "
+          f"stream-function wave, x = {INTERIOR_X[0]:g}-{INTERIOR_X[1]:g} m [mm/s]: "
+          + "; ".join(cells))
 
 
 if __name__ == "__main__":
@@ -83,5 +85,6 @@ if __name__ == "__main__":
     wave = wave2_in_tank(tank)
     runs = HERE / "runs" / ("" if tank == WAVE2.length else f"tank{tank:g}")
     dp, tmax = float(sys.argv[1]), float(sys.argv[2]) if len(sys.argv) > 2 else 30.0
-    regular(wave, dp, tmax, runs, tuple(x for x in ALONG if x < wave.damping_x0), **options)
-    interior_report(wave, runs / run_name(f"regular_dp{dp:g}", options), tmax)
+    run_dir = regular(wave, dp, tmax, runs, tuple(x for x in ALONG if x < wave.damping_x0),
+                      **options)
+    interior_report(wave, run_dir, tmax)
