@@ -125,8 +125,10 @@ def test_check_states_the_height_loss_measured_at_the_case_resolution():
     # WG3 at 7.1 m is 1.57 wavelengths from the paddle: 1 - 0.98^1.57 = 3 % at H/dp 3.75.
     text = row(dp=0.04)
     assert "1.6 L" in text and "about 3%" in text and "H/dp = 3.75" in text
-    assert "H/dp = 7.5" in row(dp=0.02) and "about 0%" in row(dp=0.02)
-    assert "H/dp = 10" in row(dp=0.015) and "H/dp = 10" in row(dp=0.01)
+    assert "H/dp = 3.75" in row(dp=0.02)
+    # 1 - 0.966^1.57 = 5 % at H/dp 10: the default loses more there than at 3.75.
+    assert "H/dp = 10" in row(dp=0.015) and "about 5%" in row(dp=0.015)
+    assert "H/dp = 10" in row(dp=0.01)
     assert "about 5%" in row(dp=0.04, pressure_gradient="standard")
     assert "not measured below H/dp = 3.75" in row(dp=0.05) and "refine dp" in row(dp=0.05)
     assert "coefh 1" in row(dp=0.04, coefh=1.0) and "use coefh >= 1.2" in row(dp=0.04, coefh=1.0)
@@ -142,11 +144,8 @@ def test_check_states_the_irregular_hm0_deficit_measured_at_the_case_resolution(
         [(_, text)] = expected_height_loss(validate_case(data), 4.524)
         return " ".join(text.split())
 
-    # Not the regular wave's 0.1 % per wavelength at 7.5: the sea's smaller waves lose more.
-    assert "about 5.8 %" in row(0.15, 0.02) and "Hm0/dp = 7.5" in row(0.15, 0.02)
     assert "about 6.4 %" in row(0.15, 0.04) and "about 8 %" in row(0.075, 0.04)
-    assert "about 4.8 %" in row(0.15, 0.015) and "Hm0/dp = 10" in row(0.15, 0.015)
-    assert "Hm0/dp = 10" in row(0.15, 0.01)  # finer than measured: the finest measured
+    assert "Hm0/dp = 3.75" in row(0.15, 0.015)  # finer than measured: the finest measured
     assert "refine dp" in row(0.05, 0.04)
     assert "not measured" in row(0.15, 0.04, pressure_gradient="standard")
 

@@ -99,23 +99,24 @@ def wave_summary(case: Case, excursion: tuple[float, float]
 # first-harmonic fits at 11 gauges from 1 to 10 m, coefh 1.2, alpha 0.01). The wave leaves the
 # paddle as generated (1 m out its first harmonic is within 3 % of the fully nonlinear wave's,
 # Fenton's stream function), then loses this much height per wavelength, as (H/dp, loss) from
-# the coarsest run up; a case gets the loss of the finest run not finer than itself. kgc at
-# H/dp 3.75 is the near-surface correction (the default since 2026-12-17); at 7.5 and 10 it was
-# measured with the correction over the whole fluid, which lost 0.1 point less at 3.75 and made
-# energy in the standing wave, so those two may be optimistic until remeasured:
-SPH_LOSS_PER_WAVELENGTH = {"kgc": ((3.75, 0.02), (7.5, 0.001), (10.0, 0.0)),
+# the coarsest run up; a case gets the loss of the finest run not finer than itself. kgc is the
+# default (the correction near the surface only, since 2026-12-17). It loses more at H/dp 10
+# than at 3.75: the corrected band is a fixed number of particle layers (7 % of the fluid at
+# dp 0.015 m), so at fine dp most of the wave sees the standard form, which loses 3.3 % at 3.75.
+# (The whole-fluid correction lost 0.1 % and 0.0 % at 7.5 and 10, but made energy.)
+SPH_LOSS_PER_WAVELENGTH = {"kgc": ((3.75, 0.02), (10.0, 0.034)),
                            "standard": ((3.75, 0.035),)}
 SPH_LOSS_COEFH = 1.2  # the one value measured since the 2026-12-13 neighbour-search fix
 # An irregular sea loses more than the regular wave of H = Hm0: its smaller waves and shorter
 # components sit far below Hm0/dp, and SPH damps a wave more the smaller it is against dp (half
 # the sea at the same dp: 3.2 % per wavelength at the peak against 2.1 %). Measured on irregular
-# Wave #1 (JONSWAP, gamma 3.3, Tp 2 s, kgc over the whole fluid): the incident Hm0 at WG1-3,
-# 1.3-1.6 peak wavelengths from the paddle, below the paddle's linear target series, as
-# (Hm0/dp, deficit); over 8-22 s in a 30 m tank, at Hm0/dp = 10 over 8-20 s in the paper's
-# 15.5 m tank (at 7.5 the shorter window gives 0.3 point less). About 1.5 points of it is the
-# sea's own nonlinearity, not SPH: the non-hydrostatic wave model driven by the same components
-# is 1.5 % below the target there.
-SPH_IRREGULAR_HM0_DEFICIT = ((1.875, 0.080), (3.75, 0.064), (7.5, 0.058), (10.0, 0.048))
+# Wave #1 (JONSWAP, gamma 3.3, Tp 2 s): the incident Hm0 at WG1-3, 1.3-1.6 peak wavelengths
+# from the paddle, below the paddle's linear target series, as (Hm0/dp, deficit), over 8-22 s in
+# a 30 m tank. About 1.5 points of it is the sea's own nonlinearity, not SPH: the
+# non-hydrostatic wave model driven by the same components is 1.5 % below the target there.
+# Measured with the whole-fluid correction, which at Hm0/dp 3.75 lost what the default does; its
+# 5.8 and 4.8 % at 7.5 and 10 are left out, since there the default loses more (regular wave).
+SPH_IRREGULAR_HM0_DEFICIT = ((1.875, 0.080), (3.75, 0.064))
 
 
 def expected_height_loss(case: Case, length: float) -> list[tuple[str, str]]:
