@@ -125,7 +125,9 @@ def test_check_states_the_height_loss_measured_at_the_case_resolution():
     # WG3 at 7.1 m is 1.57 wavelengths from the paddle: 1 - 0.98^1.57 = 3 % at H/dp 3.75.
     text = row(dp=0.04)
     assert "1.6 L" in text and "about 3%" in text and "H/dp = 3.75" in text
-    assert "H/dp = 3.75" in row(dp=0.02)
+    # 1 - 0.97^1.57 = 4.7 % at H/dp 7.5, rounded to 5 %.
+    assert "H/dp = 7.5" in row(dp=0.02) and "about 5%" in row(dp=0.02)
+    assert "H/dp = 7.5" in row(dp=0.0175)  # between two runs: the coarser one's loss
     # 1 - 0.966^1.57 = 5 % at H/dp 10: the default loses more there than at 3.75.
     assert "H/dp = 10" in row(dp=0.015) and "about 5%" in row(dp=0.015)
     assert "H/dp = 10" in row(dp=0.01)

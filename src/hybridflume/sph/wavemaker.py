@@ -100,11 +100,11 @@ def wave_summary(case: Case, excursion: tuple[float, float]
 # paddle as generated (1 m out its first harmonic is within 3 % of the fully nonlinear wave's,
 # Fenton's stream function), then loses this much height per wavelength, as (H/dp, loss) from
 # the coarsest run up; a case gets the loss of the finest run not finer than itself. kgc is the
-# default (the correction near the surface only, since 2026-12-17). It loses more at H/dp 10
-# than at 3.75. The whole-fluid correction lost 0.1 % and 0.0 % at 7.5 and 10, but that gain
-# came from B on the full pressure below 0.2 m, where it made energy: correcting in full down
-# to 0.2 m only lost 2.7 % at 7.5 (validation/wave1).
-SPH_LOSS_PER_WAVELENGTH = {"kgc": ((3.75, 0.02), (10.0, 0.034)),
+# default (the correction near the surface only, since 2026-12-17). It loses more the finer dp
+# (2.0, 3.0, 3.4 % at H/dp 3.75, 7.5, 10). The whole-fluid correction lost 0.1 % and 0.0 % at
+# 7.5 and 10, but that gain came from B on the full pressure below 0.2 m, where it made energy:
+# correcting in full down to 0.2 m only lost 2.7 % at 7.5 (validation/wave1).
+SPH_LOSS_PER_WAVELENGTH = {"kgc": ((3.75, 0.02), (7.5, 0.03), (10.0, 0.034)),
                            "standard": ((3.75, 0.033),)}
 SPH_LOSS_COEFH = 1.2  # the one value measured since the 2026-12-13 neighbour-search fix
 # An irregular sea loses more than the regular wave of H = Hm0: its smaller waves and shorter
