@@ -128,6 +128,12 @@ def test_check_states_the_height_loss_measured_at_the_case_resolution():
     # 1 - 0.97^1.57 = 4.7 % at H/dp 7.5, rounded to 5 %.
     assert "H/dp = 7.5" in row(dp=0.02) and "about 5%" in row(dp=0.02)
     assert "H/dp = 7.5" in row(dp=0.0175)  # between two runs: the coarser one's loss
+    # More neighbours lose less: 1 - 0.99^1.57 = 1.6 %; the coefh 1.2 row points to it.
+    assert "coefh 1.5" in row(dp=0.02, coefh=1.5) and "about 2%" in row(dp=0.02, coefh=1.5)
+    assert "with coefh = 1.5 it loses 1 %" in row(dp=0.015)
+    assert "coefh = 1.5" not in row(dp=0.04)  # not measured at H/dp 3.75
+    assert "not measured below H/dp = 7.5" in row(dp=0.04, coefh=1.5)
+    assert "not measured at coefh 1.3" in row(dp=0.02, coefh=1.3)
     # 1 - 0.966^1.57 = 5 % at H/dp 10: the default loses more there than at 3.75.
     assert "H/dp = 10" in row(dp=0.015) and "about 5%" in row(dp=0.015)
     assert "H/dp = 10" in row(dp=0.01)
@@ -150,6 +156,7 @@ def test_check_states_the_irregular_hm0_deficit_measured_at_the_case_resolution(
     assert "Hm0/dp = 3.75" in row(0.15, 0.015)  # finer than measured: the finest measured
     assert "refine dp" in row(0.05, 0.04)
     assert "not measured" in row(0.15, 0.04, pressure_gradient="standard")
+    assert "not measured for an irregular sea at coefh 1.5" in row(0.15, 0.02, coefh=1.5)
 
 
 def test_series_paddle_file_is_found_relative_to_the_case(tmp_path):

@@ -96,17 +96,22 @@ def wave_summary(case: Case, excursion: tuple[float, float]
 
 
 # What the SPH flume does to a regular wave, measured on Wave #1 (kd 0.92, validation/wave1:
-# first-harmonic fits at 11 gauges from 1 to 10 m, coefh 1.2, alpha 0.01). The wave leaves the
-# paddle as generated (1 m out its first harmonic is within 3 % of the fully nonlinear wave's,
-# Fenton's stream function), then loses this much height per wavelength, as (H/dp, loss) from
-# the coarsest run up; a case gets the loss of the finest run not finer than itself. kgc is the
-# default (the correction near the surface only, since 2026-12-17). It loses more the finer dp
-# (2.0, 3.0, 3.4 % at H/dp 3.75, 7.5, 10). The whole-fluid correction lost 0.1 % and 0.0 % at
-# 7.5 and 10, but that gain came from B on the full pressure below 0.2 m, where it made energy:
-# correcting in full down to 0.2 m only lost 2.7 % at 7.5 (validation/wave1).
-SPH_LOSS_PER_WAVELENGTH = {"kgc": ((3.75, 0.02), (7.5, 0.03), (10.0, 0.034)),
-                           "standard": ((3.75, 0.033),)}
-SPH_LOSS_COEFH = 1.2  # the one value measured since the 2026-12-13 neighbour-search fix
+# first-harmonic fits at 11 gauges from 1 to 10 m, alpha 0.01). The wave leaves the paddle as
+# generated (1 m out its first harmonic is within 3 % of the fully nonlinear wave's, Fenton's
+# stream function), then loses this much height per wavelength, keyed by (coefh, pressure
+# gradient), as (H/dp, loss) from the coarsest run up; a case gets the loss of the finest run
+# not finer than itself. kgc is the default (the correction near the surface only, since
+# 2026-12-17). At coefh 1.2 it loses more the finer dp (2.0, 3.0, 3.4 % at H/dp 3.75, 7.5, 10):
+# its band is a fixed number of particle layers, and below it the standard form's 3.3 %, which
+# does not shrink with dp at a fixed h/dp. More neighbours do: coefh 1.5 loses 1.0 % at 7.5.
+# The whole-fluid correction lost 0.1 % and 0.0 % at coefh 1.2, H/dp 7.5 and 10, but that gain
+# came from B on the full pressure below 0.2 m, where it made energy: correcting in full down
+# to 0.2 m only lost 2.7 % at 7.5.
+SPH_LOSS_PER_WAVELENGTH = {(1.2, "kgc"): ((3.75, 0.02), (7.5, 0.03), (10.0, 0.034)),
+                           (1.2, "standard"): ((3.75, 0.033),),
+                           (1.5, "kgc"): ((7.5, 0.01),)}
+SPH_LOSS_COEFH = 1.2  # the least coefh measured since the 2026-12-13 neighbour-search fix
+COEFH_COST = {1.5: "18 % more run time"}  # Wave #1 at dp 0.02 m: 3425 s against 2891 s
 # An irregular sea loses more than the regular wave of H = Hm0: its smaller waves and shorter
 # components sit far below Hm0/dp, and SPH damps a wave more the smaller it is against dp (half
 # the sea at the same dp: 3.2 % per wavelength at the peak against 2.1 %). Measured on irregular
@@ -132,24 +137,37 @@ def expected_height_loss(case: Case, length: float) -> list[tuple[str, str]]:
                  f"{SPH_LOSS_COEFH:g}: fewer neighbours damp waves more "
                  f"(validation/standing_wave); use coefh >= {SPH_LOSS_COEFH:g} to propagate "
                  "waves")]
-    if coefh > SPH_LOSS_COEFH:
-        return [("SPH height loss", f"not measured above coefh {SPH_LOSS_COEFH:g}")]
     gradient = case.numerics.pressure_gradient
     if w.type == "irregular":
+        if not np.isclose(coefh, SPH_LOSS_COEFH):
+            return [("SPH height loss", f"not measured for an irregular sea at coefh {coefh:g} "
+                     f"(only at {SPH_LOSS_COEFH:g}, validation/wave1)")]
         return [("SPH height loss", irregular_hm0_deficit(w.hm0 / case.numerics.dp, gradient))]
     resolution = w.height / case.numerics.dp
-    measured = SPH_LOSS_PER_WAVELENGTH[gradient]
+    measured = next((table for (at_coefh, form), table in SPH_LOSS_PER_WAVELENGTH.items()
+                     if form == gradient and np.isclose(at_coefh, coefh)), None)
+    if measured is None:
+        runs = ", ".join(f"{at_coefh:g}" for at_coefh, form in SPH_LOSS_PER_WAVELENGTH
+                         if form == gradient)
+        return [("SPH height loss", f"not measured at coefh {coefh:g} with the {gradient} "
+                 f"pressure gradient (measured at coefh {runs}, validation/wave1)")]
     coarsest = measured[0]
     finest = finest_measured(measured, resolution)
     if finest is None:
         return [("SPH height loss", f"not measured below H/dp = {coarsest[0]:g}, where it is "
                  f"{100 * coarsest[1]:g} % per wavelength with the {gradient} pressure gradient "
-                 f"(validation/wave1); at H/dp = {resolution:.1f} expect more: refine dp")]
+                 f"at coefh {coefh:g} (validation/wave1); at H/dp = {resolution:.1f} refine dp")]
     at, loss = finest
     n = (max(xs) - w.x) / length
-    row = (f"about {100 * loss:g} % per wavelength with the {gradient} pressure gradient "
-           f"(measured at H/dp = {at:g}, validation/wave1): {n:.1f} L to the farthest gauge, so "
+    row = (f"about {100 * loss:g} % per wavelength with the {gradient} pressure gradient at "
+           f"coefh {coefh:g} (measured at H/dp = {at:g}, validation/wave1): {n:.1f} L to the "
+           "farthest gauge, so "
            f"expect heights there about {1 - (1 - loss) ** n:.0%} below the target")
+    for at_coefh, form in SPH_LOSS_PER_WAVELENGTH:
+        other = finest_measured(SPH_LOSS_PER_WAVELENGTH[at_coefh, form], resolution)
+        if form == gradient and other is not None and other[1] < loss:
+            row += (f"; with coefh = {at_coefh:g} it loses {100 * other[1]:g} % (at H/dp = "
+                    f"{other[0]:g}, {COEFH_COST[at_coefh]})")
     return [("SPH height loss", row)]
 
 
