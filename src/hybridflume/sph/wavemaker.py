@@ -110,7 +110,9 @@ def wave_summary(case: Case, excursion: tuple[float, float]
 SPH_LOSS_PER_WAVELENGTH = {(1.2, "kgc"): ((3.75, 0.02), (7.5, 0.03), (10.0, 0.034)),
                            (1.2, "standard"): ((3.75, 0.033),),
                            (1.5, "kgc"): ((7.5, 0.01),)}
-SPH_LOSS_COEFH = 1.2  # the least coefh measured since the 2026-12-13 neighbour-search fix
+# The least coefh measured since the 2026-12-13 neighbour-search fix, and the only one at which
+# the irregular sea was (SPH_IRREGULAR_HM0_DEFICIT).
+SPH_LOSS_COEFH = 1.2
 COEFH_COST = {1.5: "18 % more run time"}  # Wave #1 at dp 0.02 m: 3425 s against 2891 s
 # An irregular sea loses more than the regular wave of H = Hm0: its smaller waves and shorter
 # components sit far below Hm0/dp, and SPH damps a wave more the smaller it is against dp (half
@@ -144,13 +146,13 @@ def expected_height_loss(case: Case, length: float) -> list[tuple[str, str]]:
                      f"(only at {SPH_LOSS_COEFH:g}, validation/wave1)")]
         return [("SPH height loss", irregular_hm0_deficit(w.hm0 / case.numerics.dp, gradient))]
     resolution = w.height / case.numerics.dp
-    measured = next((table for (at_coefh, form), table in SPH_LOSS_PER_WAVELENGTH.items()
-                     if form == gradient and np.isclose(at_coefh, coefh)), None)
+    by_coefh = {at: table for (at, form), table in SPH_LOSS_PER_WAVELENGTH.items()
+                if form == gradient}
+    measured = next((table for at, table in by_coefh.items() if np.isclose(at, coefh)), None)
     if measured is None:
-        runs = ", ".join(f"{at_coefh:g}" for at_coefh, form in SPH_LOSS_PER_WAVELENGTH
-                         if form == gradient)
         return [("SPH height loss", f"not measured at coefh {coefh:g} with the {gradient} "
-                 f"pressure gradient (measured at coefh {runs}, validation/wave1)")]
+                 f"pressure gradient (measured at coefh {', '.join(f'{at:g}' for at in by_coefh)}"
+                 ", validation/wave1)")]
     coarsest = measured[0]
     finest = finest_measured(measured, resolution)
     if finest is None:
@@ -163,11 +165,11 @@ def expected_height_loss(case: Case, length: float) -> list[tuple[str, str]]:
            f"coefh {coefh:g} (measured at H/dp = {at:g}, validation/wave1): {n:.1f} L to the "
            "farthest gauge, so "
            f"expect heights there about {1 - (1 - loss) ** n:.0%} below the target")
-    for at_coefh, form in SPH_LOSS_PER_WAVELENGTH:
-        other = finest_measured(SPH_LOSS_PER_WAVELENGTH[at_coefh, form], resolution)
-        if form == gradient and other is not None and other[1] < loss:
-            row += (f"; with coefh = {at_coefh:g} it loses {100 * other[1]:g} % (at H/dp = "
-                    f"{other[0]:g}, {COEFH_COST[at_coefh]})")
+    for at, table in by_coefh.items():
+        other = finest_measured(table, resolution)
+        if other is not None and other[1] < loss:
+            row += (f"; with coefh = {at:g} it loses {100 * other[1]:g} % (at H/dp = "
+                    f"{other[0]:g}, {COEFH_COST[at]})")
     return [("SPH height loss", row)]
 
 
