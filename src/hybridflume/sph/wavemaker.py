@@ -113,7 +113,9 @@ SPH_LOSS_PER_WAVELENGTH = {(1.2, "kgc"): ((3.75, 0.02), (7.5, 0.03), (10.0, 0.03
 # The least coefh measured since the 2026-12-13 neighbour-search fix, and the only one at which
 # the irregular sea was (SPH_IRREGULAR_HM0_DEFICIT).
 SPH_LOSS_COEFH = 1.2
-COEFH_COST = {1.5: "18 % more run time"}  # Wave #1 at dp 0.02 m: 3425 s against 2891 s
+# Wave #1 at dp 0.02 m: 3425 s against 2891 s at coefh 1.2 (the alpha 0.005 run, which costs
+# what the default does per step; the default's own run was split over two sessions).
+COEFH_COST = {1.5: "18 % more run time"}
 # An irregular sea loses more than the regular wave of H = Hm0: its smaller waves and shorter
 # components sit far below Hm0/dp, and SPH damps a wave more the smaller it is against dp (half
 # the sea at the same dp: 3.2 % per wavelength at the peak against 2.1 %). Measured on irregular
