@@ -131,13 +131,19 @@ def test_check_states_the_height_loss_measured_at_the_case_resolution():
     # More neighbours lose less: 1 - 0.99^1.57 = 1.6 %; the coefh 1.2 row points to it.
     assert "coefh 1.5" in row(dp=0.02, coefh=1.5) and "about 2%" in row(dp=0.02, coefh=1.5)
     assert "with coefh = 1.5 it loses 1 %" in row(dp=0.015)
-    assert "coefh = 1.5" not in row(dp=0.04)  # the table has no coefh 1.5 entry at H/dp 3.75
-    assert "not measured below H/dp = 7.5" in row(dp=0.04, coefh=1.5)
+    assert "with coefh = 1.5 it loses 1.8 %" in row(dp=0.04)
+    assert "H/dp = 3.75" in row(dp=0.04, coefh=1.5) and "about 3%" in row(dp=0.04, coefh=1.5)
+    assert "not measured below H/dp = 3.75" in row(dp=0.05, coefh=1.5)
     assert "not measured at coefh 1.3" in row(dp=0.02, coefh=1.3)
     # 1 - 0.966^1.57 = 5 % at H/dp 10: the default loses more there than at 3.75.
     assert "H/dp = 10" in row(dp=0.015) and "about 5%" in row(dp=0.015)
     assert "H/dp = 10" in row(dp=0.01)
     assert "about 5%" in row(dp=0.04, pressure_gradient="standard")
+    # The standard form loses more at coefh 1.5 (3.8 %): no pointer to it.
+    assert "coefh = 1.5" not in row(dp=0.04, pressure_gradient="standard")
+    text = row(dp=0.04, coefh=1.5, pressure_gradient="standard")
+    assert "about 6%" in text
+    assert "with coefh = 1.2 it loses 3.3 % (at H/dp = 3.75, the default)" in text
     assert "not measured below H/dp = 3.75" in row(dp=0.05) and "refine dp" in row(dp=0.05)
     assert "coefh 1" in row(dp=0.04, coefh=1.0) and "use coefh >= 1.2" in row(dp=0.04, coefh=1.0)
 

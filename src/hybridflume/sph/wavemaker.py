@@ -103,19 +103,22 @@ def wave_summary(case: Case, excursion: tuple[float, float]
 # not finer than itself. kgc is the default (the correction near the surface only, since
 # 2026-12-17). At coefh 1.2 it loses more the finer dp (2.0, 3.0, 3.4 % at H/dp 3.75, 7.5, 10):
 # its band is a fixed number of particle layers, and below it the standard form's 3.3 %, which
-# does not shrink with dp at a fixed h/dp. More neighbours do: coefh 1.5 loses 1.0 % at 7.5.
+# does not shrink with dp at a fixed h/dp. More neighbours do: coefh 1.5 loses 1.8 and 1.0 %
+# at 3.75 and 7.5. The standard form alone loses more at coefh 1.5 at H/dp 3.75 (its kernel, 2h
+# = 0.17 m, is longer than H, and the artificial viscosity grows with h).
 # The whole-fluid correction lost 0.1 % and 0.0 % at coefh 1.2, H/dp 7.5 and 10, but that gain
 # came from B on the full pressure below 0.2 m, where it made energy: correcting in full down
 # to 0.2 m only lost 2.7 % at 7.5.
 SPH_LOSS_PER_WAVELENGTH = {(1.2, "kgc"): ((3.75, 0.02), (7.5, 0.03), (10.0, 0.034)),
                            (1.2, "standard"): ((3.75, 0.033),),
-                           (1.5, "kgc"): ((7.5, 0.01),)}
+                           (1.5, "kgc"): ((3.75, 0.018), (7.5, 0.01)),
+                           (1.5, "standard"): ((3.75, 0.038),)}
 # The least coefh measured since the 2026-12-13 neighbour-search fix, and the only one at which
 # the irregular sea was (SPH_IRREGULAR_HM0_DEFICIT).
 SPH_LOSS_COEFH = 1.2
 # Wave #1 at dp 0.02 m: 3425 s against 2891 s at coefh 1.2 (the alpha 0.005 run, which costs
 # what the default does per step; the default's own run was split over two sessions).
-COEFH_COST = {1.5: "18 % more run time"}
+COEFH_COST = {1.2: "the default", 1.5: "18 % more run time"}
 # An irregular sea loses more than the regular wave of H = Hm0: its smaller waves and shorter
 # components sit far below Hm0/dp, and SPH damps a wave more the smaller it is against dp (half
 # the sea at the same dp: 3.2 % per wavelength at the peak against 2.1 %). Measured on irregular
