@@ -1,8 +1,8 @@
 """Seed appendix D Wave #1 in SPH (Altomare et al. 2017): regular and irregular generation.
 
     python validation/wave1/run.py regular DP [TMAX] [key=value ...]   # [numerics] overrides
-    python validation/wave1/run.py irregular DP ORDER [TMAX] [hm0=M] [tank=L]   # JONSWAP sea
-    python validation/wave1/run.py irregular-so-far DP ORDER TMAX [END] [hm0=M] [tank=L]
+    python validation/wave1/run.py irregular DP ORDER [TMAX] [hm0=M] [tank=L] [key=value ...]
+    python validation/wave1/run.py irregular-so-far DP ORDER TMAX [END] [hm0=M] [tank=L] [...]
     python validation/wave1/run.py bichromatic DP   # a small wave beside a large one, and alone
 
 regular: H = 0.15 m, T = 2 s, d = 0.66 m, damping zone 11-15.5 m (the paper's tank); prints the
@@ -28,7 +28,8 @@ order-1 run holds less low-frequency energy than the order-2 run; the two come i
 further along (predicted variance order 1 / order 2: 0.29 at 2 m, 1.12 at 6.5 m, 2.77 at 10 m in
 these windows).
 hm0= scales the sea (the same seed and spectrum shape); tank=15.5 is the paper's tank with its
-damping zone from 11 m, where the long waves are back from the end wall too soon to compare.
+damping zone from 11 m, where the long waves are back from the end wall too soon to compare;
+any other key=value overrides [numerics] as for regular (coefh=1.5).
 
 Runs go into runs/ next to this script (gauges in NetCDF, checkpoints): running the same command
 again continues a killed run. They are not committed. irregular-so-far reports an irregular run's
@@ -93,7 +94,6 @@ LONG_WAVE_GAUGES = (2.0, 6.5, 10.0)  # [m]
 LONG_WAVE_RECORD = 10.0  # [s]: two periods of 0.2 Hz, the least record they are compared over
 IRREGULAR_TANK = 30.0  # [m], a damping zone over its last 4 m; tank= on the command line
 HM0 = 0.15  # [m], the irregular Wave #1 of the paper; hm0= on the command line scales it
-OPTIONS = ("hm0", "tank")  # the irregular sea's command-line options
 # The nonlinear reference. A sea this steep is not the linear sum of its components: beside the
 # peak waves the 0.55-1 Hz components come out lower (a 20 mm 0.67 Hz wave is 18.9 mm 1 m out
 # beside a 75 mm 0.5 Hz one and 19.9 mm alone, in the wave model and in SPH alike: `bichromatic`)
@@ -256,11 +256,12 @@ def band_energy(eta: np.ndarray, edges=SEA_BANDS) -> np.ndarray:
 
 
 def irregular_case(dp: float, order: int, tmax: float, hm0: float = HM0,
-                   tank: float = IRREGULAR_TANK):
+                   tank: float = IRREGULAR_TANK, **numerics):
     """The irregular sea in a tank of length tank: the paper's damping zone (11-15.5 m) in the
-    paper's tank, else one over the last 4 m (30 m: the long waves stay out of the windows)."""
+    paper's tank, else one over the last 4 m (30 m: the long waves stay out of the windows);
+    numerics overrides the [numerics] defaults."""
     damping_x0 = WAVE1.damping_x0 if tank == WAVE1.length else tank - 4.0
-    data = wave1_case(dp=dp, tmax=tmax, length=tank, damping_x0=damping_x0)
+    data = wave1_case(dp=dp, tmax=tmax, length=tank, damping_x0=damping_x0, **numerics)
     data["wavemaker"] = {"type": "irregular", "x": 0.0, "hm0": hm0, "tp": 2.0, "gamma": 3.3,
                          "components": 64, "discretisation": "energy_stretched", "seed": 1,
                          "order": order, "ramp_time": 2.0}
@@ -271,10 +272,11 @@ def irregular_case(dp: float, order: int, tmax: float, hm0: float = HM0,
 
 
 def irregular_run_dir(dp: float, order: int, tmax: float, hm0: float = HM0,
-                      tank: float = IRREGULAR_TANK) -> Path:
+                      tank: float = IRREGULAR_TANK, **numerics) -> Path:
     options = (f"_hm0_{hm0:g}" if hm0 != HM0 else "") + (f"_tank{tank:g}"
                                                          if tank != IRREGULAR_TANK else "")
-    return HERE / "runs" / f"irregular_dp{dp:g}_order{order}_t{tmax:g}{options}"
+    return HERE / "runs" / run_name(f"irregular_dp{dp:g}_order{order}_t{tmax:g}{options}",
+                                    numerics)
 
 
 def irregular(dp: float, order: int, tmax: float = 40.0, **options) -> None:
@@ -506,12 +508,9 @@ if __name__ == "__main__":
         bichromatic(dp)
     elif kind in ("irregular", "irregular-so-far"):
         numbers = [float(a) for a in sys.argv[4:] if "=" not in a]
-        scale = {k: float(v) for k, v in (a.split("=") for a in sys.argv[4:] if "=" in a)}
-        if set(scale) - set(OPTIONS):
-            sys.exit(f"run.py: unknown option {sorted(set(scale) - set(OPTIONS))}; the options "
-                     f"are {', '.join(f'{name}=VALUE' for name in OPTIONS)}")
+        options = overrides_from([a for a in sys.argv[4:] if "=" in a])
         run = irregular if kind == "irregular" else irregular_so_far
-        run(dp, int(sys.argv[3]), *numbers, **scale)
+        run(dp, int(sys.argv[3]), *numbers, **options)
     else:
         sys.exit(f"run.py: unknown kind {kind!r}; use regular, bichromatic, irregular or "
                  "irregular-so-far")
