@@ -17,6 +17,8 @@ def _run(**numerics):
     data = tank_case(depth=DEPTH, length=0.9, dp=DP, tmax=2.0, **numerics)
     data["gauges"] = [{"name": "level", "kind": "elevation", "x": 0.45},
                       {"name": "bed", "kind": "pressure", "x": 0.45, "z": -DEPTH + 0.1 * DEPTH},
+                      {"name": "sensor", "kind": "pressure", "x": 0.45, "z": -DEPTH},
+                      {"name": "above", "kind": "pressure", "x": 0.45, "z": -DEPTH + 2 * DP},
                       {"name": "tank", "kind": "force", "structure": "tank"}]
     case = validate_case(data)
     model = SPHModel(case)
@@ -34,6 +36,16 @@ def symplectic():
 def test_bed_pressure_is_hydrostatic(symplectic):
     _, g = symplectic
     assert g["bed_p"] == pytest.approx(RHO_G * 0.9 * DEPTH, rel=0.03)
+
+
+def test_pressure_sensor_on_the_bed_reads_the_bed_pressure(symplectic):
+    # Its neighbours all lie above it: their plain Shepard mean is the pressure about a dp up
+    # (2.9 % low here; 5.7 % at coefh 1.5, dp 0.02 m), which the hydrostatic term of the
+    # gauge's interpolation takes out (measured: +1.0 %, and 295 Pa against rho g 2 dp = 294 Pa
+    # between the bed and 2 dp above it).
+    _, g = symplectic
+    assert g["sensor_p"] == pytest.approx(RHO_G * DEPTH, rel=0.015)
+    assert g["sensor_p"] - g["above_p"] == pytest.approx(RHO_G * 2 * DP, rel=0.1)
 
 
 def test_bed_carries_the_weight_of_the_water(symplectic):

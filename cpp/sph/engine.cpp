@@ -385,7 +385,12 @@ void Engine::sample(const double* px, const double* pz, size_t npoints, float* o
                 sw += vw;
                 su += vw * s_.vx[b];
                 sv += vw * s_.vz[b];
-                sp += vw * tait_pressure(s_.rho[b], p.rho0, p.B);
+                // Each particle's pressure carried to the point along the hydrostatic gradient,
+                // p_b + rho_b g.(x_k - x_b) (Adami, Hu & Adams 2012, JCP 231, eq. 27, with the
+                // point at rest): a point near a wall or the surface sees neighbours on one side
+                // only, whose Shepard centroid is off the point by up to a dp or so.
+                sp += vw * (tait_pressure(s_.rho[b], p.rho0, p.B) +
+                            s_.rho[b] * (p.gx * dx + p.gz * dz));
             }
         }
         out[4 * k + 0] = sw;

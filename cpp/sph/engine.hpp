@@ -43,7 +43,8 @@ public:
     void sort();
 
     // Kernel sums at points over fluid particles: per point
-    // [sum V_b W, sum V_b W vx_b, sum V_b W vz_b, sum V_b W P_b] with V_b = m_b / rho_b.
+    // [sum V_b W, sum V_b W vx_b, sum V_b W vz_b, sum V_b W (P_b + rho_b g.(x - x_b))] with
+    // V_b = m_b / rho_b (the pressure term with the hydrostatic difference to the point).
     void sample(const double* px, const double* pz, size_t npoints, float* out);
 
     // Fluid particles with x > x_section and z > z_min (overtopping volume behind a section).

@@ -4,7 +4,10 @@
   the fluid fraction sum_b (m_b/rho_b) W_ab; the surface is the highest point where the fraction
   reaches 0.5, interpolated linearly to the crossing. Reported as eta = z_surface - still level.
 - velocity and pressure at a point: Shepard-normalised kernel interpolation,
-  f(x) = sum_b f_b V_b W / sum_b V_b W (NaN where the point is dry, fraction below 0.1).
+  f(x) = sum_b f_b V_b W / sum_b V_b W (NaN where the point is dry, fraction below 0.1); for
+  pressure f_b = p_b + rho_b g.(x - x_b), each neighbour's pressure carried to the point along
+  the hydrostatic gradient (Adami, Hu & Adams 2012, eq. 27), so a sensor on a wall or bed,
+  whose neighbours all lie on one side, reads the pressure there and not at their centroid.
 - force per metre on a structure: the sum over its boundary particles of the force the fluid
   exerts on them, m_a * (pressure and viscous acceleration from fluid neighbours).
 - overtopping: the volume per metre of fluid beyond the section x (above z when given), each
