@@ -7,7 +7,7 @@ import pytest
 import tomllib
 import xarray as xr
 
-from hybridflume.case.schema import validate_case
+from hybridflume.case.schema import Numerics, validate_case
 from hybridflume.io.vtk import read_vtp, write_vtp
 from hybridflume.sph.run import SPHRun
 
@@ -29,7 +29,8 @@ def run_dir(tmp_path_factory):
 
 def test_resolved_case_reloads_to_the_same_case(run_dir):
     resolved = tomllib.loads((run_dir / "case.resolved.toml").read_text())
-    assert resolved["numerics"]["coefh"] == 1.2  # defaults are written out
+    # defaults are written out
+    assert resolved["numerics"]["coefh"] == Numerics.model_fields["coefh"].default
     assert validate_case(resolved).numerics.dp == 0.02
 
 

@@ -28,7 +28,9 @@ def lattice_correction_sums(coefh: float, lower_half: bool) -> tuple[float, floa
 
 def test_correction_inverts_the_lattice_sums_inside_and_at_the_surface():
     dp = 0.02
-    model = SPHModel(validate_case(tank_case(depth=0.3, length=0.6, dp=dp)))
+    # The lattice sums quoted are at coefh 1.2 (h/dp = 1.7), set here so they hold whatever the
+    # default.
+    model = SPHModel(validate_case(tank_case(depth=0.3, length=0.6, dp=dp, coefh=1.2)))
     model.step()
     a = model.fluid()
     h = model.params.h
