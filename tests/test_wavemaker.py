@@ -130,7 +130,9 @@ def test_check_states_the_height_loss_measured_at_the_case_resolution():
     assert "H/dp = 7.5" in row(dp=0.0175)  # between two runs: the coarser one's loss
     # More neighbours lose less: 1 - 0.99^1.57 = 1.6 %; the coefh 1.2 row points to it.
     assert "coefh 1.5" in row(dp=0.02, coefh=1.5) and "about 2%" in row(dp=0.02, coefh=1.5)
-    assert "with coefh = 1.5 it loses 1 %" in row(dp=0.015)
+    assert "with coefh = 1.5 it loses 1 %" in row(dp=0.0175)
+    assert "with coefh = 1.5 it loses 0.3 % (at H/dp = 10" in row(dp=0.015)
+    assert "H/dp = 10" in row(dp=0.015, coefh=1.5) and "about 0%" in row(dp=0.015, coefh=1.5)
     assert "with coefh = 1.5 it loses 1.8 %" in row(dp=0.04)
     assert "H/dp = 3.75" in row(dp=0.04, coefh=1.5) and "about 3%" in row(dp=0.04, coefh=1.5)
     assert "not measured below H/dp = 3.75" in row(dp=0.05, coefh=1.5)

@@ -103,15 +103,15 @@ def wave_summary(case: Case, excursion: tuple[float, float]
 # not finer than itself. kgc is the default (the correction near the surface only, since
 # 2026-12-17). At coefh 1.2 it loses more the finer dp (2.0, 3.0, 3.4 % at H/dp 3.75, 7.5, 10):
 # its band is a fixed number of particle layers, and below it the standard form's 3.3 %, which
-# does not shrink with dp at a fixed h/dp. More neighbours do: coefh 1.5 loses 1.8 and 1.0 %
-# at 3.75 and 7.5. The standard form alone loses more at coefh 1.5 at H/dp 3.75 (its kernel, 2h
-# = 0.17 m, is longer than H, and the artificial viscosity grows with h).
+# does not shrink with dp at a fixed h/dp. More neighbours do: coefh 1.5 loses 1.8, 1.0 and
+# 0.3 % at 3.75, 7.5 and 10. The standard form alone loses more at coefh 1.5 at H/dp 3.75
+# (its kernel, 2h = 0.17 m, is longer than H, and the artificial viscosity grows with h).
 # The whole-fluid correction lost 0.1 % and 0.0 % at coefh 1.2, H/dp 7.5 and 10, but that gain
 # came from B on the full pressure below 0.2 m, where it made energy: correcting in full down
 # to 0.2 m only lost 2.7 % at 7.5.
 SPH_LOSS_PER_WAVELENGTH = {(1.2, "kgc"): ((3.75, 0.02), (7.5, 0.03), (10.0, 0.034)),
                            (1.2, "standard"): ((3.75, 0.033),),
-                           (1.5, "kgc"): ((3.75, 0.018), (7.5, 0.01)),
+                           (1.5, "kgc"): ((3.75, 0.018), (7.5, 0.01), (10.0, 0.003)),
                            (1.5, "standard"): ((3.75, 0.038),)}
 # The least coefh measured since the 2026-12-13 neighbour-search fix, and the only one at which
 # the irregular sea was (SPH_IRREGULAR_HM0_DEFICIT).
