@@ -48,7 +48,8 @@ class _Strict(BaseModel):
 class Numerics(_Strict):
     dp: float | None = Field(None, gt=0, description="initial particle spacing [m] (SPH)")
     coefh: float = Field(1.2, gt=0.5, le=3.0, description="h = coefh * sqrt(2) * dp; 1.5 "
-                         "propagates waves at H/dp >= 7.5 with a third (7.5) to a tenth (10) of 1.2's height loss")
+                         "propagates waves at H/dp >= 7.5 with a third (7.5) to a tenth (10) "
+                         "of 1.2's height loss")
     coefsound: float = Field(20.0, gt=1.0, description="c0 = coefsound * sqrt(g * d_max)")
     cflnumber: float = Field(0.2, gt=0, le=1.0, description="Courant number of the variable dt")
     viscotype: Literal["artificial", "laminar"] = "artificial"
