@@ -28,16 +28,16 @@ def test_bad_particles_are_removed_and_counted():
 def test_splash_out_of_the_tank_is_removed_not_fatal():
     model = SPHModel(validate_case(tank_case(depth=0.2, length=0.4, dp=0.02, tmax=1.0)))
     state = model.state()
-    top = (state["type"] == FLUID) & (state["z"] > -0.02)
-    state["vz"][top] = 20.0                # the top layer leaves through z_top = 0.1
+    top = (state["type"] == FLUID) & (state["z"] > -0.04)
+    state["vz"][top] = 20.0                # the top two layers leave through z_top = 0.1
     model.restore(state)
     model.advance_to(0.05)
-    # Most leave through the top; a layer torn off at 20 m/s also thins (continuity), and some of
-    # its particles fall below rhop_out_min before they get there (2 of 20 with the KGC gradient).
-    removed = model.engine.removed()
-    assert removed["non_finite"] == 0
-    assert removed["out_of_domain"] + removed["density_out_of_range"] == int(top.sum())
-    assert removed["out_of_domain"] >= 0.8 * top.sum()
+    # A slab two particles thick keeps its density and leaves whole. (A single row torn off at
+    # this speed thins by continuity, its kernel mostly empty, and falls below rhop_out_min on
+    # the way: 2 of 20 particles at coefh 1.2, all 20 at 1.5.)
+    assert model.engine.removed() == {"out_of_domain": int(top.sum()), "non_finite": 0,
+                                      "density_out_of_range": 0}
+    assert model.engine.size == len(state["x"]) - int(top.sum())
 
 
 def test_dt_floor_is_applied_and_counted():
