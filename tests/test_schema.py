@@ -1,6 +1,7 @@
 """Each class of bad input fails with a message naming the field, the value and the fix."""
 
 import copy
+import warnings
 
 import pytest
 
@@ -44,6 +45,17 @@ def test_non_positive_dp():
 def test_coarse_dp_warns_with_the_spacing_to_use():
     with pytest.warns(CaseWarning, match=r"numerics.dp = 0.05: only 6.0 particles .* dp <= 0.03"):
         validate_case(tank_case(dp=0.05))
+
+
+def test_kgc_at_coefh_1_5_without_artificial_viscosity_warns():
+    for numerics in ({"visco": 0.0}, {"viscotype": "laminar", "visco": 1e-6}):
+        with pytest.warns(CaseWarning, match="this pair made energy"):
+            validate_case(tank_case(coefh=1.5, **numerics))
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        validate_case(tank_case(coefh=1.5))                 # alpha 0.01: measured to dissipate
+        validate_case(tank_case(coefh=1.2, visco=0.0))      # loses energy at alpha 0
+        validate_case(tank_case(coefh=1.5, visco=0.0, pressure_gradient="standard"))
 
 
 def test_verlet_with_molteni_warns():

@@ -456,6 +456,17 @@ def validate_case(data: dict) -> Case:
             "update amplifies the diffusion of the hydrostatic gradient (a still tank goes "
             "unstable within a second); use integrator = 'symplectic' or densitydt = 'fourtakas'",
             CaseWarning, stacklevel=2)
+    if n.pressure_gradient == "kgc" and n.coefh >= 1.5 and not (
+            n.viscotype == "artificial" and n.visco >= 0.01):
+        # validation/standing_wave: at alpha 0 the fluid gained 0.034 of the wave's energy over
+        # 3 periods at dp 0.02 m (the standard form lost 0.043, kgc at coefh 1.2 lost 0.094).
+        warnings.warn(
+            f"numerics.coefh = {n.coefh:g} with pressure_gradient = 'kgc' and {n.viscotype} "
+            f"viscosity {n.visco:g}: with no artificial viscosity this pair made energy (a "
+            "standing wave's fluid gained 3.4 % of the wave's energy in 3 periods at dp 0.02 m, "
+            "validation/standing_wave; alpha 0.01 was measured to dissipate); keep "
+            "viscotype = 'artificial' with visco >= 0.01, or use coefh = 1.2",
+            CaseWarning, stacklevel=2)
     if case.solver != "sph":
         return case
     layers = case.max_depth() / case.numerics.dp
