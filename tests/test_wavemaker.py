@@ -115,7 +115,7 @@ def test_check_prints_the_wave_and_its_warnings(tmp_path):
 
 def test_check_states_the_height_loss_measured_at_the_case_resolution():
     from hybridflume.case.schema import validate_case
-    from hybridflume.sph.wavemaker import expected_height_loss
+    from hybridflume.sph.height_loss import expected_height_loss
 
     def row(**options):
         [(name, text)] = expected_height_loss(validate_case(wave1_case(**options)), 4.524)
@@ -131,7 +131,7 @@ def test_check_states_the_height_loss_measured_at_the_case_resolution():
     # More neighbours lose less: 1 - 0.99^1.57 = 1.6 %; the coefh 1.2 row points to it.
     assert "coefh 1.5" in row(dp=0.02, coefh=1.5) and "about 2%" in row(dp=0.02, coefh=1.5)
     assert "with coefh = 1.5 it loses 1 %" in row(dp=0.0175)
-    assert "with coefh = 1.5 it loses 0.3 % (at H/dp = 10" in row(dp=0.015)
+    assert "with coefh = 1.5 it loses 0.3 % per wavelength (at H/dp = 10" in row(dp=0.015)
     assert "H/dp = 10" in row(dp=0.015, coefh=1.5) and "about 0%" in row(dp=0.015, coefh=1.5)
     assert "with coefh = 1.5 it loses 1.8 %" in row(dp=0.04)
     assert "H/dp = 3.75" in row(dp=0.04, coefh=1.5) and "about 3%" in row(dp=0.04, coefh=1.5)
@@ -145,14 +145,14 @@ def test_check_states_the_height_loss_measured_at_the_case_resolution():
     assert "coefh = 1.5" not in row(dp=0.04, pressure_gradient="standard")
     text = row(dp=0.04, coefh=1.5, pressure_gradient="standard")
     assert "about 6%" in text
-    assert "with coefh = 1.2 it loses 3.3 % (at H/dp = 3.75, the default)" in text
+    assert "with coefh = 1.2 it loses 3.3 % per wavelength (at H/dp = 3.75, the default)" in text
     assert "not measured below H/dp = 3.75" in row(dp=0.05) and "refine dp" in row(dp=0.05)
     assert "coefh 1" in row(dp=0.04, coefh=1.0) and "use coefh >= 1.2" in row(dp=0.04, coefh=1.0)
 
 
 def test_check_states_the_irregular_hm0_deficit_measured_at_the_case_resolution():
     from hybridflume.case.schema import validate_case
-    from hybridflume.sph.wavemaker import expected_height_loss
+    from hybridflume.sph.height_loss import expected_height_loss
 
     def row(hm0, dp, **numerics):
         data = wave1_case(dp=dp, **numerics)
@@ -164,7 +164,15 @@ def test_check_states_the_irregular_hm0_deficit_measured_at_the_case_resolution(
     assert "Hm0/dp = 3.75" in row(0.15, 0.015)  # finer than measured: the finest measured
     assert "refine dp" in row(0.05, 0.04)
     assert "not measured" in row(0.15, 0.04, pressure_gradient="standard")
-    assert "not measured for an irregular sea at coefh 1.5" in row(0.15, 0.02, coefh=1.5)
+    # coefh 1.5 loses more of this sea at Hm0/dp 3.75 (7.0 %): pointed at 1.2, not from it.
+    text = row(0.15, 0.04, coefh=1.5)
+    assert "Hm0 about 7 % below" in text and "coefh 1.5" in text
+    assert ("with coefh = 1.2 Hm0 is 6.4 % below the linear target 1.3-1.6 peak wavelengths out "
+            "(at Hm0/dp = 3.75, the default)") in text
+    assert "coefh = 1.5" not in row(0.15, 0.04)
+    assert "Hm0/dp = 3.75" in row(0.15, 0.015, coefh=1.5)
+    assert "not measured at coefh 1.3" in row(0.15, 0.04, coefh=1.3)
+    assert "not measured below Hm0/dp = 3.75" in row(0.075, 0.04, coefh=1.5)
 
 
 def test_series_paddle_file_is_found_relative_to_the_case(tmp_path):
