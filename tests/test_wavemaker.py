@@ -160,19 +160,19 @@ def test_check_states_the_irregular_hm0_deficit_measured_at_the_case_resolution(
         [(_, text)] = expected_height_loss(validate_case(data), 4.524)
         return " ".join(text.split())
 
-    assert "about 6.4 %" in row(0.15, 0.04) and "about 8 %" in row(0.075, 0.04)
+    assert "Hm0 about 9.1 % below" in row(0.15, 0.04) and "coefh 1.2" in row(0.15, 0.04)
     assert "Hm0/dp = 3.75" in row(0.15, 0.015)  # finer than measured: the finest measured
+    assert "not measured below Hm0/dp = 3.75" in row(0.075, 0.04)
     assert "refine dp" in row(0.05, 0.04)
     assert "not measured" in row(0.15, 0.04, pressure_gradient="standard")
-    # coefh 1.5 loses more of this sea at Hm0/dp 3.75 (7.0 %): pointed at 1.2, not from it.
+    # coefh 1.5 loses less of this sea at Hm0/dp 3.75 (7.0 %): the default's row points to it.
+    assert ("with coefh = 1.5 Hm0 is 7 % below the linear target 1.3-1.6 peak wavelengths out "
+            "(at Hm0/dp = 3.75, 18 % more run time)") in row(0.15, 0.04)
     text = row(0.15, 0.04, coefh=1.5)
     assert "Hm0 about 7 % below" in text and "coefh 1.5" in text
-    assert ("with coefh = 1.2 Hm0 is 6.4 % below the linear target 1.3-1.6 peak wavelengths out "
-            "(at Hm0/dp = 3.75, the default)") in text
-    assert "coefh = 1.5" not in row(0.15, 0.04)
+    assert "coefh = 1.2" not in text
     assert "Hm0/dp = 3.75" in row(0.15, 0.015, coefh=1.5)
     assert "not measured at coefh 1.3" in row(0.15, 0.04, coefh=1.3)
-    assert "not measured below Hm0/dp = 3.75" in row(0.075, 0.04, coefh=1.5)
 
 
 def test_series_paddle_file_is_found_relative_to_the_case(tmp_path):

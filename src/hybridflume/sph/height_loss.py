@@ -38,12 +38,11 @@ LOSS_PER_WAVELENGTH = {(1.2, "kgc"): ((3.75, 0.02), (7.5, 0.03), (10.0, 0.034)),
 # from the paddle, below the paddle's linear target series, as (Hm0/dp, deficit), over 8-22 s in
 # a 30 m tank. About 1.5 points of it is the sea's own nonlinearity, not SPH: the
 # non-hydrostatic wave model driven by the same components is 1.5 % below the target there.
-# The coefh 1.2 entries were measured with the whole-fluid correction (before 2026-12-17), which
-# at Hm0/dp 3.75 lost what the default does in the regular wave; its 5.8 and 4.8 % at 7.5 and 10
-# are left out, since there the default loses more (regular wave). coefh 1.5 (2026-12-18, the
-# default form): 7.0 % at 3.75 (WG1-3 -7.3 / -6.5 / -6.9 %), more than 1.2: its longer kernel
-# smooths the shorter components, as the standard form's did the regular wave at 3.75.
-HM0_DEFICIT = {(1.2, "kgc"): ((1.875, 0.080), (3.75, 0.064)),
+# Both with the default form (the correction near the surface only), 2026-12-18: 9.1 % at coefh
+# 1.2 (WG1-3 -9.3 / -8.5 / -8.5 %), 7.0 % at 1.5 (-7.3 / -6.5 / -6.9 %). (The whole-fluid
+# correction, before 2026-12-17, lost 6.4 % at 3.75 and 8.0 % at Hm0/dp 1.9; those runs are no
+# longer the code's, so they are not used.)
+HM0_DEFICIT = {(1.2, "kgc"): ((3.75, 0.091),),
                (1.5, "kgc"): ((3.75, 0.070),)}
 # The least coefh measured since the 2026-12-13 neighbour-search fix.
 LEAST_COEFH = 1.2
