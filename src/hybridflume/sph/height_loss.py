@@ -9,6 +9,7 @@ another coefh only where that one was measured to lose less.
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from typing import NamedTuple
 
 import numpy as np
@@ -88,33 +89,39 @@ HM0_BELOW_TARGET = Quantity("Hm0/dp", "Hm0 is",
 def regular_row(resolution: float, coefh: float, gradient: str, wavelengths: float) -> str:
     """The row of a regular wave at H/dp = resolution, its farthest gauge that many wavelengths
     from the paddle."""
-    by_coefh = tables_for(LOSS_PER_WAVELENGTH, gradient)
-    found = measured_at(by_coefh, coefh, gradient, resolution, HEIGHT_LOSS)
-    if isinstance(found, str):
-        return found
-    at, loss = found
-    row = (f"about {100 * loss:g} % per wavelength with the {gradient} pressure gradient at "
-           f"coefh {coefh:g} (measured at H/dp = {at:g}, validation/wave1): {wavelengths:.1f} L "
-           f"to the farthest gauge, so expect heights there about "
-           f"{1 - (1 - loss) ** wavelengths:.0%} below the target")
-    return row + less_at_another_coefh(by_coefh, resolution, loss, HEIGHT_LOSS)
+    def sentence(at, loss):
+        return (f"about {100 * loss:g} % per wavelength with the {gradient} pressure gradient at "
+                f"coefh {coefh:g} (measured at H/dp = {at:g}, validation/wave1): "
+                f"{wavelengths:.1f} L to the farthest gauge, so expect heights there about "
+                f"{1 - (1 - loss) ** wavelengths:.0%} below the target")
+
+    return table_row(LOSS_PER_WAVELENGTH, HEIGHT_LOSS, resolution, coefh, gradient, sentence)
 
 
 def irregular_row(resolution: float, coefh: float, gradient: str) -> str:
     """The row of an irregular sea at Hm0/dp = resolution."""
-    by_coefh = tables_for(HM0_DEFICIT, gradient)
+    def sentence(at, deficit):
+        return (f"Hm0 about {100 * deficit:g} % below the paddle's linear target 1.3-1.6 peak "
+                f"wavelengths out at coefh {coefh:g} (measured at Hm0/dp = {at:g} on Wave #1's "
+                "sea, validation/wave1, about 1.5 points of it the sea's own nonlinearity; the "
+                "shorter components lose most), more further along")
+
+    return table_row(HM0_DEFICIT, HM0_BELOW_TARGET, resolution, coefh, gradient, sentence)
+
+
+def table_row(tables: dict, quantity: Quantity, resolution: float, coefh: float, gradient: str,
+              sentence: Callable[[float, float], str]) -> str:
+    """sentence(resolution, value) of the finest run not finer than the case, then the coefh
+    measured to lose less; or the row that says what was not measured."""
+    by_coefh = tables_for(tables, gradient)
     if not by_coefh:
-        return (f"not measured for an irregular sea with the {gradient} pressure gradient "
-                "(only with kgc, validation/wave1)")
-    found = measured_at(by_coefh, coefh, gradient, resolution, HM0_BELOW_TARGET)
+        forms = sorted({form for _, form in tables})
+        return (f"not measured with the {gradient} pressure gradient (only with "
+                f"{', '.join(forms)}, validation/wave1)")
+    found = measured_at(by_coefh, coefh, gradient, resolution, quantity)
     if isinstance(found, str):
         return found
-    at, deficit = found
-    row = (f"Hm0 about {100 * deficit:g} % below the paddle's linear target 1.3-1.6 peak "
-           f"wavelengths out at coefh {coefh:g} (measured at Hm0/dp = {at:g} on Wave #1's sea, "
-           "validation/wave1, about 1.5 points of it the sea's own nonlinearity; the shorter "
-           "components lose most), more further along")
-    return row + less_at_another_coefh(by_coefh, resolution, deficit, HM0_BELOW_TARGET)
+    return sentence(*found) + less_at_another_coefh(by_coefh, resolution, found[1], quantity)
 
 
 def tables_for(tables: dict, gradient: str) -> dict[float, tuple]:
