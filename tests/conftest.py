@@ -100,22 +100,27 @@ def wave1_case(dp=0.04, tmax=16.0, **options) -> dict:
 
 
 def small_dike_case(tmax=6.0):
-    """A short flume: piston, regular waves H = 0.1 m, T = 1.2 s on d = 0.3 m, a 1:2 dike whose
-    crest is 0.01 m above the still water (so waves overtop), three gauges in front of it."""
+    """A short flume: piston, regular waves H = 0.13 m, T = 1.2 s on d = 0.3 m, a 1:2 dike whose
+    crest, 0.15 m wide, is 0.01 m above the still water (so waves overtop), dry behind, three
+    gauges in front of it. The overtopping section is the crest's landward edge: what crosses it
+    falls into the dry basin behind and stays, so the volume beyond it only grows, as in a
+    flume's overtopping tank (at the seaward edge it would count the water on the crest, which
+    flows back)."""
     return {
         "title": "small dike flume",
         "numerics": {"dp": 0.03, "tmax": tmax},
         "output": {"snapshot_interval": 0.5, "gauge_interval": 0.02},
         "domain": {"bathymetry": [[-0.3, -0.3], [3.6, -0.3]], "x_min": -0.3, "x_max": 3.6,
-                   "z_top": 0.3},
-        "wavemaker": {"type": "regular", "x": 0.0, "height": 0.1, "period": 1.2,
+                   "z_top": 0.3, "water_region": [[-0.3, -0.3], [2.82, -0.3], [2.82, 0.0],
+                                                  [-0.3, 0.0]]},
+        "wavemaker": {"type": "regular", "x": 0.0, "height": 0.13, "period": 1.2,
                       "ramp_time": 1.2},
         "structures": [{"name": "dike", "kind": "dike", "toe_x": 2.2, "slope": 2.0,
-                        "crest": 0.01, "crest_width": 0.6}],
+                        "crest": 0.01, "crest_width": 0.15}],
         "gauges": [{"name": f"wg{i}", "kind": "elevation", "x": x}
                    for i, x in enumerate((0.6, 0.9, 1.35), start=1)]
         + [{"name": "dike_force", "kind": "force", "structure": "dike"},
-           {"name": "over", "kind": "overtopping", "x": 2.82, "z": 0.01},
+           {"name": "over", "kind": "overtopping", "x": 2.97},
            {"name": "u1", "kind": "velocity", "x": 0.9, "z": -0.15}],
     }
 

@@ -23,7 +23,7 @@ def test_analyse_writes_summary_and_tables(small_run, tmp_path):
     assert result.exit_code == 0, result.output
     s = json.loads((out / "summary.json").read_text())
     assert set(s["elevation"]) == {"wg1", "wg2", "wg3"}
-    # Regular waves H = 0.1 m, T = 1.2 s at H/dp = 3.3: heights and phase close to Stokes.
+    # Regular waves H = 0.13 m, T = 1.2 s at H/dp = 4.3: heights and phase close to Stokes.
     assert s["elevation"]["wg1"]["spectral_tp"] == pytest.approx(1.2, rel=0.1)
     assert s["taylor_vs_stokes2"]["wg1"]["correlation"] > 0.9
     assert s["reflection"]["method"] == "mansard_funke"
@@ -34,6 +34,8 @@ def test_analyse_writes_summary_and_tables(small_run, tmp_path):
     assert over["eurotop"]["band_90_l_per_s_per_m"][0] < over["eurotop"]["q_l_per_s_per_m"]
     with xr.open_dataset(small_run / "gauges.nc") as ds:
         t, v = ds["time"].values, ds["over_volume"].values
+    # What crossed the crest stays in the dry basin behind it: the volume never falls.
+    assert np.all(np.diff(v) >= 0) and v[-1] > 0
     window = s["window"]
     gained = np.interp(window[1], t, v) - np.interp(window[0], t, v)
     assert over["mean_q_l_per_s_per_m"] == pytest.approx(1e3 * gained / (window[1] - window[0]))

@@ -192,9 +192,11 @@ class Gauge(_Strict):
     name: str = Field(min_length=1)
     kind: Literal["elevation", "velocity", "pressure", "force", "overtopping"]
     x: float | None = Field(None, description="[m]; elevation, velocity, pressure; overtopping: "
-                            "the section (e.g. the crest's seaward edge)")
+                            "the section, placed where what crosses it stays (the crest's "
+                            "landward edge over a dry basin, as a flume's overtopping tank), so "
+                            "the volume beyond it only grows")
     z: float | None = Field(None, description="[m]; velocity, pressure; overtopping: count only "
-                            "water above this level (e.g. the crest)")
+                            "water above this level")
     structure: str | None = Field(None, description="force: structure name, or 'tank'")
 
     @model_validator(mode="after")
