@@ -7,7 +7,7 @@ import pytest
 
 from hybridflume.case.schema import CaseError, CaseWarning, load_case, validate_case
 
-from conftest import tank_case
+from conftest import small_dike_case, tank_case
 
 
 def _error(data) -> str:
@@ -56,6 +56,16 @@ def test_kgc_at_coefh_1_5_without_artificial_viscosity_warns():
         validate_case(tank_case(coefh=1.5))                 # alpha 0.01: measured to dissipate
         validate_case(tank_case(coefh=1.2, visco=0.0))      # loses energy at alpha 0
         validate_case(tank_case(coefh=1.5, visco=0.0, pressure_gradient="standard"))
+
+
+def test_coefh_1_5_with_an_overtopping_gauge_warns():
+    case = small_dike_case()
+    case["numerics"]["coefh"] = 1.5
+    with pytest.warns(CaseWarning, match="for overtopping use coefh = 1.2"):
+        validate_case(case)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        validate_case(small_dike_case())
 
 
 def test_verlet_with_molteni_warns():

@@ -148,6 +148,11 @@ def test_check_states_the_height_loss_measured_at_the_case_resolution():
     assert "with coefh = 1.2 it loses 3.3 % per wavelength (at H/dp = 3.75, the default)" in text
     assert "not measured below H/dp = 3.75" in row(dp=0.05) and "refine dp" in row(dp=0.05)
     assert "coefh 1" in row(dp=0.04, coefh=1.0) and "use coefh >= 1.2" in row(dp=0.04, coefh=1.0)
+    # A case that measures overtopping is not sent to the longer kernel, which runs up less.
+    data = wave1_case(dp=0.015)
+    data["gauges"].append({"name": "over", "kind": "overtopping", "x": 10.0})
+    [(_, text)] = expected_height_loss(validate_case(data), 4.524)
+    assert "H/dp = 10" in text and "coefh = 1.5" not in text
 
 
 def test_check_states_the_irregular_hm0_deficit_measured_at_the_case_resolution():

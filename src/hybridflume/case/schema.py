@@ -471,6 +471,14 @@ def validate_case(data: dict) -> Case:
             CaseWarning, stacklevel=2)
     if case.solver != "sph":
         return case
+    if n.coefh >= 1.5 and any(g.kind == "overtopping" for g in case.gauges):
+        # validation/wave1, "Why the default stays coefh 1.2": the suite's small dike.
+        warnings.warn(
+            f"numerics.coefh = {n.coefh:g} with an overtopping gauge: the longer kernel runs up "
+            "less at a given dp (the suite's small dike overtopped by 0, 12.8 and 18.0 l/m in "
+            "6 s at dp 0.03, 0.02 and 0.015 m, against 9.0, 25.6 and 25.7 at coefh 1.2, "
+            "converged from dp 0.02; validation/wave1); for overtopping use coefh = 1.2",
+            CaseWarning, stacklevel=2)
     layers = case.max_depth() / case.numerics.dp
     if case.domain.water_region is None and layers < 10:
         warnings.warn(

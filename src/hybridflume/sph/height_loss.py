@@ -64,11 +64,15 @@ def expected_height_loss(case: Case, length: float) -> list[tuple[str, str]]:
                  f"{LEAST_COEFH:g}: fewer neighbours damp waves more "
                  f"(validation/standing_wave); use coefh >= {LEAST_COEFH:g} to propagate "
                  "waves")]
+    # A case that measures overtopping is not pointed at a longer kernel, which runs up less
+    # (the warning of `validate_case`).
+    overtopping = any(g.kind == "overtopping" for g in case.gauges)
     if w.type == "irregular":
-        return [("SPH height loss", irregular_row(w.hm0 / n.dp, n.coefh, n.pressure_gradient))]
+        return [("SPH height loss", irregular_row(w.hm0 / n.dp, n.coefh, n.pressure_gradient,
+                                                  overtopping))]
     wavelengths = (max(xs) - w.x) / length
     return [("SPH height loss", regular_row(w.height / n.dp, n.coefh, n.pressure_gradient,
-                                            wavelengths))]
+                                            wavelengths, overtopping))]
 
 
 class Quantity(NamedTuple):
@@ -86,33 +90,38 @@ HM0_BELOW_TARGET = Quantity("Hm0/dp", "Hm0 is",
                             "% below the linear target 1.3-1.6 peak wavelengths out")
 
 
-def regular_row(resolution: float, coefh: float, gradient: str, wavelengths: float) -> str:
+def regular_row(resolution: float, coefh: float, gradient: str, wavelengths: float,
+                overtopping: bool) -> str:
     """The row of a regular wave at H/dp = resolution, its farthest gauge that many wavelengths
-    from the paddle."""
+    from the paddle; overtopping: the case measures it (no pointer to another coefh)."""
     def sentence(at, loss):
         return (f"about {100 * loss:g} % per wavelength with the {gradient} pressure gradient at "
                 f"coefh {coefh:g} (measured at H/dp = {at:g}, validation/wave1): "
                 f"{wavelengths:.1f} L to the farthest gauge, so expect heights there about "
                 f"{1 - (1 - loss) ** wavelengths:.0%} below the target")
 
-    return table_row(LOSS_PER_WAVELENGTH, HEIGHT_LOSS, resolution, coefh, gradient, sentence)
+    return table_row(LOSS_PER_WAVELENGTH, HEIGHT_LOSS, resolution, coefh, gradient, sentence,
+                     overtopping)
 
 
-def irregular_row(resolution: float, coefh: float, gradient: str) -> str:
-    """The row of an irregular sea at Hm0/dp = resolution."""
+def irregular_row(resolution: float, coefh: float, gradient: str,
+                  overtopping: bool) -> str:
+    """The row of an irregular sea at Hm0/dp = resolution (overtopping: as regular_row)."""
     def sentence(at, deficit):
         return (f"Hm0 about {100 * deficit:g} % below the paddle's linear target 1.3-1.6 peak "
                 f"wavelengths out at coefh {coefh:g} (measured at Hm0/dp = {at:g} on Wave #1's "
                 "sea, validation/wave1, about 1.5 points of it the sea's own nonlinearity; the "
                 "shorter components lose most), more further along")
 
-    return table_row(HM0_DEFICIT, HM0_BELOW_TARGET, resolution, coefh, gradient, sentence)
+    return table_row(HM0_DEFICIT, HM0_BELOW_TARGET, resolution, coefh, gradient, sentence,
+                     overtopping)
 
 
 def table_row(tables: dict, quantity: Quantity, resolution: float, coefh: float, gradient: str,
-              sentence: Callable[[float, float], str]) -> str:
-    """sentence(resolution, value) of the finest run not finer than the case, then the coefh
-    measured to lose less; or the row that says what was not measured."""
+              sentence: Callable[[float, float], str], overtopping: bool) -> str:
+    """sentence(resolution, value) of the finest run not finer than the case, then (unless the
+    case measures overtopping) the coefh measured to lose less; or the row that says what was
+    not measured."""
     by_coefh = tables_for(tables, gradient)
     if not by_coefh:
         forms = sorted({form for _, form in tables})
@@ -121,6 +130,8 @@ def table_row(tables: dict, quantity: Quantity, resolution: float, coefh: float,
     found = measured_at(by_coefh, coefh, gradient, resolution, quantity)
     if isinstance(found, str):
         return found
+    if overtopping:
+        return sentence(*found)
     return sentence(*found) + less_at_another_coefh(by_coefh, resolution, found[1], quantity)
 
 
