@@ -11,6 +11,8 @@ H/dp = 3.75 (8.5k particles); `validation/wave1/` runs the finer ones. Checked h
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 import numpy as np
 import pytest
 
@@ -112,11 +114,13 @@ NEAR = (1.0, 2.0, 3.0)
 
 @pytest.mark.slow
 def test_wave1_generation_phase_and_damping_reflection():
-    # Two periods from when the ramped front has passed WG3 (WAVE1.developed_from = 10 s).
-    data = wave1_case(dp=0.04, tmax=14.0)
+    # Two periods from when the ramped front has passed WG3 (8 s with a ramp of one period;
+    # the paper's 4 s ramp would cost two periods more of the suite's longest test).
+    wave = replace(WAVE1, ramp_time=WAVE1.period)
+    window = (wave.developed_from, wave.developed_from + 2 * wave.period)
+    data = wave1_case(dp=0.04, tmax=window[1], ramp_time=wave.ramp_time)
     data["gauges"] += [{"name": f"near{x:g}", "kind": "elevation", "x": x} for x in NEAR]
     t, series, _ = run_gauges(validate_case(data))
-    window = (WAVE1.developed_from, 14.0)
     # Madsen's paddle makes a first harmonic of H/2 (its crest-to-trough height is then 3-5 %
     # above H at this Ursell number: the third-order part 2nd-order theory leaves out). Each
     # gauge also carries the partial standing wave of the damping zone's 3 % reflection, whose
