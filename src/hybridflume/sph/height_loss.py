@@ -151,7 +151,7 @@ def measured_at(by_coefh: dict, coefh: float, gradient: str, resolution: float,
                 "validation/wave1)")
     finest = finest_measured(measured, resolution)
     if finest is None:
-        (coarsest, value), = measured[:1]
+        coarsest, value = measured[0]
         return (f"not measured below {quantity.symbol} = {coarsest:g}, where "
                 f"{quantity.describe(value)} with the {gradient} pressure gradient at coefh "
                 f"{coefh:g} (validation/wave1); at {quantity.symbol} = {resolution:.1f} expect "
