@@ -70,6 +70,9 @@ static nb::dict particle_arrays(hf::Engine& e) {
     d["bxx"] = to_numpy(s.bxx);
     d["bxz"] = to_numpy(s.bxz);
     d["bzz"] = to_numpy(s.bzz);
+    d["ax"] = to_numpy(s.ax);
+    d["az"] = to_numpy(s.az);
+    d["drho"] = to_numpy(s.drho);
     d["id"] = to_numpy(s.id);
     d["type"] = to_numpy(s.type);
     d["body"] = to_numpy(s.body);
@@ -125,13 +128,17 @@ NB_MODULE(_core, m) {
              "Advance nsteps steps without returning to Python between them; moving bodies keep "
              "the velocity last set (SPHModel.step drives them step by step).")
         .def("sort", &hf::Engine::sort)
-        .def("arrays", &particle_arrays, "Copies of all particle arrays (sorted by cell).")
+        .def("evaluate", &hf::Engine::evaluate, nb::call_guard<nb::gil_scoped_release>(),
+             "One interaction pass at the present state, no step: arrays() then holds its ax, "
+             "az (without gravity) and drho.")
+        .def("arrays", &particle_arrays,
+             "Copies of all particle arrays (sorted by cell), with the last pass's ax, az, drho.")
         .def("pressure",
              [](hf::Engine& e) {
                  const auto& s = e.particles();
                  std::vector<float> p(s.size());
                  for (size_t i = 0; i < p.size(); ++i)
-                     p[i] = hf::tait_pressure(s.rho[i], e.params().rho0, e.params().B);
+                     p[i] = hf::tait_pressure(s.rho[i], e.params());
                  return to_numpy(p);
              })
         .def("sample",
@@ -149,10 +156,11 @@ NB_MODULE(_core, m) {
         .def("add_damping",
              [](hf::Engine& e, double x0, double x1, double beta, double zmin, double zmax) {
                  if (x1 == x0) throw std::invalid_argument("damping zone of zero length");
-                 e.add_damping({x0, x1, zmin, zmax, beta});
+                 e.add_term({hf::ZONE_DAMPING, x0, x1, zmin, zmax, beta});
              },
              "x0"_a, "x1"_a, "beta"_a, "zmin"_a, "zmax"_a,
-             "Damp fluid velocities between x0 and x1 (and beyond x1) every step.")
+             "Append a damping zone to the step's zone terms: fluid velocities between x0 and "
+             "x1 (and beyond x1) are damped every step, after the terms added before it.")
         .def("tag_forces",
              [](hf::Engine& e) {
                  std::vector<double> f;
@@ -188,6 +196,10 @@ NB_MODULE(_core, m) {
         return hf::wendland_grad_factor(q, hf::wendland_grad_coef(h));
     }, "q"_a, "h"_a, "F = (1/r) dW/dr of the 2D Wendland C2 kernel.");
     m.def("max_threads", []() { return omp_get_max_threads(); });
+    m.def("set_threads", [](int n) {
+        if (n < 1) throw std::invalid_argument("set_threads: the thread count must be >= 1");
+        omp_set_num_threads(n);
+    }, "n"_a, "Number of OpenMP threads of the core's parallel loops from now on.");
 
     nb::class_<hf::WaveModelParams>(m, "WaveModelParams")
         .def(nb::init<>())

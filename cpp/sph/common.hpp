@@ -29,7 +29,8 @@ enum Integrator : int { SYMPLECTIC = 0, VERLET = 1 };
 // the kernel gradient corrected (validation/standing_wave).
 enum GradientCorrection : int { GRADIENT_STANDARD = 0, GRADIENT_KGC = 1 };
 
-// Physical and numerical constants of one simulation; set once from the case by Python.
+// Physical and numerical constants of one simulation; set once from the resolved set-up by
+// Python (sph.model.make_params), which holds every default.
 struct Params {
     float h;              // smoothing length [m], h = coefh * sqrt(2) * dp in 2D
     float kernel_alpha;   // Wendland C2 normalisation 7 / (4 pi h^2) [1/m^2]
@@ -37,15 +38,15 @@ struct Params {
     float mass_bound;     // rho0 * dp^2 [kg/m]
     float rho0;           // reference density [kg/m^3]
     float c0;             // numerical speed of sound [m/s]
-    float gamma;          // Tait exponent (7)
+    float gamma;          // Tait exponent
     float B;              // Tait stiffness c0^2 rho0 / gamma [Pa]
     float gx, gz;         // gravity [m/s^2]
     int viscosity;        // Viscosity enum
     float visco;          // artificial viscosity alpha (Monaghan 1992) or kinematic viscosity nu [m^2/s]
-    float visco_bound_factor = 1.0f;  // viscosity multiplier between fluid and boundary (DualSPHysics ViscoBoundFactor)
+    float visco_bound_factor;  // viscosity multiplier between fluid and boundary (ViscoBoundFactor)
     int density_diffusion;// DensityDiffusion enum
     float delta;          // density diffusion coefficient (0.1)
-    int gradient_correction = GRADIENT_STANDARD;  // GradientCorrection enum
+    int gradient_correction;  // GradientCorrection enum
     int integrator;       // Integrator enum
     int verlet_steps;     // Verlet: a first-order (Euler) step every this many steps (40)
     float cfl;            // Courant number (cflnumber)

@@ -6,9 +6,8 @@
 #include <cstring>
 #include <stdexcept>
 
-#include "boundary.hpp"
 #include "integrate.hpp"
-#include "interaction.hpp"
+#include "passes.hpp"
 
 namespace hf {
 
@@ -33,7 +32,7 @@ Engine::Engine(const Params& params, Particles particles, int nbodies, int ntags
     s_.ax.assign(n, 0.0f);
     s_.az.assign(n, 0.0f);
     s_.drho.assign(n, 0.0f);
-    body_vel_.assign(std::max(nbodies, 1), {0.0f, 0.0f});
+    body_vel_.assign(std::max(nbodies, 1), BodyVelocity{0.0f, 0.0f});
     tag_force_.assign(std::max(ntags, 0), {0.0, 0.0});
     grid_.setup(p_.xmin, p_.xmax, p_.zmin, p_.zmax, 2.0 * p_.h);
     cell_.resize(n);
@@ -59,7 +58,7 @@ int64_t Engine::count_fluid_beyond(double x_section, double z_min) const {
 void Engine::set_body_velocity(int body, float vx, float vz) {
     if (body <= 0 || body >= (int)body_vel_.size())
         throw std::out_of_range("body index out of range (body 0 is the fixed boundary)");
-    body_vel_[body] = {vx, vz};
+    body_vel_[body] = BodyVelocity{vx, vz};
 }
 
 template <class T>
@@ -140,69 +139,26 @@ void Engine::sort() {
 Engine::PassMax Engine::interact() {
     const long n = (long)s_.size();
     const PairConstants c = make_pair_constants(p_);
-    const float mass_fluid = p_.mass_fluid, mass_bound = p_.mass_bound;
-    const float gx = p_.gx, gz = p_.gz;
-
-    // Pressure from the EOS once per particle, packed with velocity and density for the pair loop;
-    // float positions relative to the grid for the cheap support test of candidates (accepted
-    // pairs take their distance from the double positions).
+    const ParticleView v = view_of(s_);
     const double gx0 = grid_.x0, gz0 = grid_.z0;
+    const Params p = p_;
 #pragma omp parallel for schedule(static)
     for (long i = 0; i < n; ++i) {
-        const float rho = s_.rho[i];
-        const float p = tait_pressure(rho, p_.rho0, p_.B);
-        nstate_[i] = {s_.vx[i], s_.vz[i], rho, 1.0f / rho, p,
-                      p * s_.bxx[i], p * s_.bxz[i], p * s_.bzz[i]};
+        nstate_[i] = pack_neighbour_state(v, i, p);
         xf_[i] = (float)(s_.x[i] - gx0);
         zf_[i] = (float)(s_.z[i] - gz0);
     }
 
-    const double* x = s_.x.data();
-    const double* z = s_.z.data();
-    const float* xf = xf_.data();
-    const float* zf = zf_.data();
-    const uint8_t* type = s_.type.data();
-    const NeighbourState* ns = nstate_.data();
-    const uint32_t* begin = grid_.begin.data();
-    const int nx = grid_.nx, nz = grid_.nz;
+    const InteractionView in{s_.x.data(), s_.z.data(), xf_.data(), zf_.data(),
+                             s_.type.data(), nstate_.data(), cell_.data()};
+    const CellView g = grid_.view();
     double force2_max = 0.0, visc_max = 0.0;
-    const bool kgc = p_.gradient_correction == GRADIENT_KGC;
-
-    // Gather: each particle sums over its neighbours; fluid-fluid and fluid-boundary pairs only.
-    // The particle itself is not skipped: its pair terms are exactly zero (r_ab = v_ab = 0).
+    // Gather, parallel over particles, in blocks with dynamic scheduling (DESIGN.md section 3).
 #pragma omp parallel for schedule(dynamic, 512) reduction(max : force2_max, visc_max)
     for (long a = 0; a < n; ++a) {
-        const double xa = x[a], za = z[a];
-        const float xfa = xf[a], zfa = zf[a];
-        const NeighbourState sa = ns[a];
-        const bool fluid_a = type[a] == FLUID;
-        const int cx = (int)(cell_[a] % nx), cz = (int)(cell_[a] / nx);
-        PairSums sums{};
-        for (int row = std::max(cz - 1, 0); row <= std::min(cz + 1, nz - 1); ++row) {
-            const uint32_t b0 = begin[row * nx + std::max(cx - 1, 0)];
-            const uint32_t b1 = begin[row * nx + std::min(cx + 1, nx - 1) + 1];
-            for (uint32_t b = b0; b < b1; ++b) {
-                const float fx = xfa - xf[b], fz = zfa - zf[b];
-                if (fx * fx + fz * fz >= c.support2) continue;
-                const bool fluid_b = type[b] == FLUID;
-                if (!fluid_a && !fluid_b) continue;
-                const float dx = (float)(xa - x[b]), dz = (float)(za - z[b]);
-                const float r2 = dx * dx + dz * dz;
-                add_pair(dx, dz, r2, sa, ns[b], fluid_b ? mass_fluid : mass_bound,
-                         fluid_a && fluid_b, c, sums);
-            }
-        }
-        s_.ax[a] = sums.ax;
-        s_.az[a] = sums.az;
-        s_.drho[a] = sums.drho;
-        // This pass's matrix corrects the next pass (half a step later: positions move by
-        // 1e-3 dp in between), so the correction needs no neighbour loop of its own.
-        if (kgc && fluid_a) set_correction(sums.m, s_.bxx[a], s_.bxz[a], s_.bzz[a]);
-        if (fluid_a) {
-            const double fx = sums.ax + gx, fz = sums.az + gz;
-            force2_max = std::max(force2_max, fx * fx + fz * fz);
-            visc_max = std::max(visc_max, (double)sums.visc_max);
-        }
+        const PassLimits lim = interact_particle(a, in, g, c, v);
+        force2_max = std::max(force2_max, lim.force2);
+        visc_max = std::max(visc_max, lim.visc);
     }
     return {std::sqrt(force2_max), visc_max};
 }
@@ -214,105 +170,44 @@ double Engine::next_dt(const PassMax& m) {
     return p_.dtmin;
 }
 
+StepConstants Engine::step_constants() const {
+    return {p_.gx, p_.gz, p_.rho0, body_vel_.data()};
+}
+
 void Engine::step_symplectic() {
-    const Params p = p_;
     const double dt = dt_next;
     sort();
     const double dt_predictor = next_dt(interact());
     const float hdt = (float)(0.5 * dt);
-    const long n = (long)s_.size();
-
-    // Predictor: half step from n to n+1/2 with the derivatives at n.
+    const StepConstants c = step_constants();
+    {
+        const ParticleView v = view_of(s_);
+        const long n = (long)s_.size();
 #pragma omp parallel for schedule(static)
-    for (long i = 0; i < n; ++i) {
-        s_.x_prev[i] = s_.x[i];
-        s_.z_prev[i] = s_.z[i];
-        s_.vx_prev[i] = s_.vx[i];
-        s_.vz_prev[i] = s_.vz[i];
-        s_.rho_prev[i] = s_.rho[i];
-        if (s_.type[i] == FLUID) {
-            s_.rho[i] += hdt * s_.drho[i];
-            s_.vx[i] += hdt * (s_.ax[i] + p.gx);
-            s_.vz[i] += hdt * (s_.az[i] + p.gz);
-            s_.x[i] += hdt * s_.vx_prev[i];
-            s_.z[i] += hdt * s_.vz_prev[i];
-        } else {
-            s_.rho[i] = boundary_density(s_.rho[i] + hdt * s_.drho[i], p.rho0);
-            if (s_.body[i] > 0) {
-                const auto v = body_vel_[s_.body[i]];
-                s_.vx[i] = v[0];
-                s_.vz[i] = v[1];
-                s_.x[i] += hdt * v[0];
-                s_.z[i] += hdt * v[1];
-            }
-        }
+        for (long i = 0; i < n; ++i) symplectic_predict(v, i, hdt, c);
     }
-
-    // Corrector: full step from n with the derivatives at n+1/2.
     sort();
     const double dt_corrector = next_dt(interact());
     // As DualSPHysics: the next step's dt is the smaller of the two passes' limits, so it is
     // known before that step starts (moving bodies can then be driven exactly).
     dt_next = std::min(dt_predictor, dt_corrector);
+    const ParticleView v = view_of(s_);
     const long m = (long)s_.size();
-    const float fdt = (float)dt;
 #pragma omp parallel for schedule(static)
-    for (long i = 0; i < m; ++i) {
-        const float rho_new = symplectic_corrected_density(s_.rho_prev[i], s_.rho[i], s_.drho[i], fdt);
-        if (s_.type[i] == FLUID) {
-            s_.rho[i] = rho_new;
-            s_.vx[i] = s_.vx_prev[i] + fdt * (s_.ax[i] + p.gx);
-            s_.vz[i] = s_.vz_prev[i] + fdt * (s_.az[i] + p.gz);
-            s_.x[i] = s_.x_prev[i] + dt * 0.5 * ((double)s_.vx[i] + s_.vx_prev[i]);
-            s_.z[i] = s_.z_prev[i] + dt * 0.5 * ((double)s_.vz[i] + s_.vz_prev[i]);
-        } else {
-            s_.rho[i] = boundary_density(rho_new, p.rho0);
-            if (s_.body[i] > 0) {
-                s_.x[i] = s_.x_prev[i] + dt * (double)s_.vx[i];
-                s_.z[i] = s_.z_prev[i] + dt * (double)s_.vz[i];
-            }
-        }
-    }
+    for (long i = 0; i < m; ++i) symplectic_correct(v, i, dt, c);
     last_dt_ = dt;
 }
 
 void Engine::step_verlet() {
-    const Params p = p_;
     const double dt = dt_next;
     sort();
     dt_next = next_dt(interact());
-    const float fdt = (float)dt;
-    const bool euler = p.verlet_steps > 0 && nstep % p.verlet_steps == 0 && nstep > 0;
+    const bool euler = p_.verlet_steps > 0 && nstep % p_.verlet_steps == 0 && nstep > 0;
+    const StepConstants c = step_constants();
+    const ParticleView v = view_of(s_);
     const long n = (long)s_.size();
 #pragma omp parallel for schedule(static)
-    for (long i = 0; i < n; ++i) {
-        const float rho_base = euler ? s_.rho[i] : s_.rho_prev[i];
-        const float rho_new = rho_base + (euler ? fdt : 2.0f * fdt) * s_.drho[i];
-        s_.rho_prev[i] = s_.rho[i];
-        if (s_.type[i] == FLUID) {
-            const float ax = s_.ax[i] + p.gx, az = s_.az[i] + p.gz;
-            const float vx_base = euler ? s_.vx[i] : s_.vx_prev[i];
-            const float vz_base = euler ? s_.vz[i] : s_.vz_prev[i];
-            s_.x[i] += dt * s_.vx[i] + 0.5 * dt * dt * ax;
-            s_.z[i] += dt * s_.vz[i] + 0.5 * dt * dt * az;
-            s_.vx_prev[i] = s_.vx[i];
-            s_.vz_prev[i] = s_.vz[i];
-            s_.vx[i] = vx_base + (euler ? fdt : 2.0f * fdt) * ax;
-            s_.vz[i] = vz_base + (euler ? fdt : 2.0f * fdt) * az;
-            s_.rho[i] = rho_new;
-        } else {
-            s_.rho[i] = boundary_density(rho_new, p.rho0);
-            if (s_.body[i] > 0) {
-                const auto v = body_vel_[s_.body[i]];
-                s_.vx_prev[i] = s_.vx[i];
-                s_.vz_prev[i] = s_.vz[i];
-                s_.vx[i] = v[0];
-                s_.vz[i] = v[1];
-                s_.x[i] += dt * v[0];
-                s_.z[i] += dt * v[1];
-            }
-        }
-    }
+    for (long i = 0; i < n; ++i) verlet_update(v, i, dt, euler, c);
     last_dt_ = dt;
 }
 
@@ -328,25 +223,15 @@ void Engine::accumulate_tag_forces() {
     }
 }
 
-// Symplectic restarts from the end-of-step velocity, so damping it is enough; Verlet's leapfrog
-// also steps from v^{n-1}, which is damped alike so that the two chains stay consistent.
-void Engine::apply_damping(double dt) {
-    if (damping_.empty()) return;
-    const long n = (long)s_.size();
+void Engine::run_zone_terms(double dt) {
+    if (terms_.empty()) return;
+    const ParticleView v = view_of(s_);
+    const ZoneTerm* terms = terms_.data();
+    const int nterms = (int)terms_.size();
     const bool both = p_.integrator == VERLET;
+    const long n = (long)s_.size();
 #pragma omp parallel for schedule(static)
-    for (long i = 0; i < n; ++i) {
-        if (s_.type[i] != FLUID) continue;
-        float f = 1.0f;
-        for (const DampingZone& zone : damping_) f *= damping_factor(s_.x[i], s_.z[i], dt, zone);
-        if (f == 1.0f) continue;
-        s_.vx[i] *= f;
-        s_.vz[i] *= f;
-        if (both) {
-            s_.vx_prev[i] *= f;
-            s_.vz_prev[i] *= f;
-        }
-    }
+    for (long i = 0; i < n; ++i) apply_zone_terms(v, i, terms, nterms, dt, both);
 }
 
 double Engine::step() {
@@ -354,7 +239,7 @@ double Engine::step() {
         step_verlet();
     else
         step_symplectic();
-    apply_damping(last_dt_);
+    run_zone_terms(last_dt_);
     accumulate_tag_forces();
     time += last_dt_;
     ++nstep;
@@ -364,39 +249,15 @@ double Engine::step() {
 void Engine::sample(const double* px, const double* pz, size_t npoints, float* out) {
     sort();
     const Params p = p_;
-    const float support2 = 4.0f * p.h * p.h;
-    const int nx = grid_.nx, nz = grid_.nz;
-    const uint32_t* begin = grid_.begin.data();
+    const ParticleView v = view_of(s_);
+    const CellView g = grid_.view();
 #pragma omp parallel for schedule(dynamic, 16)
     for (long k = 0; k < (long)npoints; ++k) {
-        const int cx = (int)std::floor((px[k] - grid_.x0) / grid_.size);
-        const int cz = (int)std::floor((pz[k] - grid_.z0) / grid_.size);
-        float sw = 0.0f, su = 0.0f, sv = 0.0f, sp = 0.0f;
-        for (int row = std::max(cz - 1, 0); row <= std::min(cz + 1, nz - 1); ++row) {
-            const int c_lo = std::max(cx - 1, 0), c_hi = std::min(cx + 1, nx - 1);
-            if (c_lo > c_hi) continue;
-            for (uint32_t b = begin[row * nx + c_lo]; b < begin[row * nx + c_hi + 1]; ++b) {
-                if (s_.type[b] != FLUID) continue;
-                const float dx = (float)(px[k] - s_.x[b]), dz = (float)(pz[k] - s_.z[b]);
-                const float r2 = dx * dx + dz * dz;
-                if (r2 >= support2) continue;
-                const float vw = p.mass_fluid / s_.rho[b] *
-                                 wendland_w(std::sqrt(r2) / p.h, p.kernel_alpha);
-                sw += vw;
-                su += vw * s_.vx[b];
-                sv += vw * s_.vz[b];
-                // Each particle's pressure carried to the point along the hydrostatic gradient,
-                // p_b + rho_b g.(x_k - x_b) (Adami, Hu & Adams 2012, JCP 231, eq. 27, with the
-                // point at rest): a point near a wall or the surface sees neighbours on one side
-                // only, whose Shepard centroid is off the point by up to a dp or so.
-                sp += vw * (tait_pressure(s_.rho[b], p.rho0, p.B) +
-                            s_.rho[b] * (p.gx * dx + p.gz * dz));
-            }
-        }
-        out[4 * k + 0] = sw;
-        out[4 * k + 1] = su;
-        out[4 * k + 2] = sv;
-        out[4 * k + 3] = sp;
+        const PointSums sums = sample_point(px[k], pz[k], v, g, p);
+        out[4 * k + 0] = sums.w;
+        out[4 * k + 1] = sums.u;
+        out[4 * k + 2] = sums.v;
+        out[4 * k + 3] = sums.p;
     }
 }
 

@@ -1,30 +1,22 @@
 // The SPH engine: particle storage, neighbour sort, the interaction pass and the integrators.
 // It knows arrays and numbers, not case files (DESIGN.md section 1); Python builds the particles,
 // sets body motions and reads results.
+//
+// A step: the integrator (its passes and per-particle updates), then the zone terms in the order
+// they were added, then the force sums of tagged structures. Every per-particle loop calls an
+// HF_HD body over raw views (integrate.hpp, step_terms.hpp, passes.hpp).
 #pragma once
 #include <array>
 #include <cstdint>
 #include <vector>
 #include "common.hpp"
-#include "damping.hpp"
+#include "integrate.hpp"
 #include "interaction.hpp"
 #include "neighbours.hpp"
+#include "particles.hpp"
+#include "step_terms.hpp"
 
 namespace hf {
-
-// Per-particle state, structure of arrays. Positions are double, the rest float32 (DESIGN.md 3).
-// The *_prev arrays hold the start of the step (symplectic) or step n-1 (Verlet).
-struct Particles {
-    std::vector<double> x, z, x_prev, z_prev;
-    std::vector<float> vx, vz, rho, vx_prev, vz_prev, rho_prev;
-    std::vector<float> ax, az, drho;   // last interaction pass (no gravity), until the next sort
-    std::vector<float> bxx, bxz, bzz;  // kernel gradient correction matrix of the last pass
-    std::vector<int32_t> id;           // stable particle number, for output in input order
-    std::vector<uint8_t> type;         // ParticleType
-    std::vector<int16_t> body;         // boundary motion body: 0 fixed, k > 0 moved by Python
-    std::vector<int16_t> tag;          // structure number for force sums, -1 for none
-    size_t size() const { return x.size(); }
-};
 
 // Why particles were removed, counted over the run.
 struct RemovalCounts {
@@ -41,6 +33,12 @@ public:
     double step();
     // Sort by cell and drop invalid particles; done by step() itself, and before any sampling.
     void sort();
+    // One interaction pass at the present state (ax, az, drho, correction), no step: to
+    // inspect the right-hand side.
+    void evaluate() {
+        sort();
+        interact();
+    }
 
     // Kernel sums at points over fluid particles: per point
     // [sum V_b W, sum V_b W vx_b, sum V_b W vz_b, sum V_b W (P_b + rho_b g.(x - x_b))] with
@@ -51,7 +49,8 @@ public:
     int64_t count_fluid_beyond(double x_section, double z_min) const;
 
     void set_body_velocity(int body, float vx, float vz);
-    void add_damping(const DampingZone& zone) { damping_.push_back(zone); }
+    // Appends a zone term; terms act in the order they were added.
+    void add_term(const ZoneTerm& term) { terms_.push_back(term); }
     // Restores the counters of a resumed run.
     void set_removed(const RemovalCounts& r) { removed_ = r; }
 
@@ -69,18 +68,19 @@ private:
     struct PassMax { double force = 0.0, visc = 0.0; };
     PassMax interact();
     double next_dt(const PassMax& m);
+    StepConstants step_constants() const;
     void step_symplectic();
     void step_verlet();
     void accumulate_tag_forces();
-    void apply_damping(double dt);
+    void run_zone_terms(double dt);
     template <class T> void permute(std::vector<T>& v, size_t n);
 
     Params p_;
     Particles s_;
     CellGrid grid_;
-    std::vector<std::array<float, 2>> body_vel_;
+    std::vector<BodyVelocity> body_vel_;
     std::vector<std::array<double, 2>> tag_force_;
-    std::vector<DampingZone> damping_;
+    std::vector<ZoneTerm> terms_;
     RemovalCounts removed_;
     // Work arrays of the sort and the interaction pass.
     std::vector<uint32_t> cell_, order_, count_;

@@ -18,16 +18,24 @@
 
 namespace hf {
 
-// Tait equation of state (seed appendix D eq. 4) with gamma = 7 written as powers, not pow().
-HF_HD float tait_pressure(float rho, float rho0, float B) {
-    const float r = rho / rho0;
-    const float r2 = r * r;
-    return B * (r2 * r2 * r2 * r - 1.0f);
+// Tait equation of state (seed appendix D eq. 4), P = B ((rho/rho0)^gamma - 1). DualSPHysics'
+// gamma = 7 is written out as products, four multiplications where powf costs tens of cycles
+// (it is evaluated per particle and pass, and per pair in the gauges' sums); any other gamma
+// takes powf.
+HF_HD float tait_pressure(float rho, const Params& p) {
+    const float r = rho / p.rho0;
+    if (p.gamma == 7.0f) {
+        const float r2 = r * r;
+        return p.B * (r2 * r2 * r2 * r - 1.0f);
+    }
+    return p.B * (powf(r, p.gamma) - 1.0f);
 }
 
 // Constants of the pair terms, derived once from Params so the pair loop does no repeated work.
 struct PairConstants {
     float h, inv_h, grad_coef, support2, eta2;
+    float mass_fluid, mass_bound;  // m_b of fluid and boundary neighbours
+    float gx, gz;                  // gravity, for the force limit of the time step
     float av;         // alpha c0 h: artificial viscosity
     float nu4;        // 4 nu: laminar viscosity
     float visc_bound; // viscosity factor of fluid-boundary pairs
@@ -43,6 +51,10 @@ inline PairConstants make_pair_constants(const Params& p) {
     c.grad_coef = wendland_grad_coef(p.h);
     c.support2 = 4.0f * p.h * p.h;
     c.eta2 = 0.01f * p.h * p.h;
+    c.mass_fluid = p.mass_fluid;
+    c.mass_bound = p.mass_bound;
+    c.gx = p.gx;
+    c.gz = p.gz;
     c.av = p.visco * p.c0 * p.h;
     c.nu4 = 4.0f * p.visco;
     c.visc_bound = p.visco_bound_factor;

@@ -4,12 +4,39 @@
 // particle are contiguous in the sorted arrays: a neighbour search visits three ranges.
 // Sorting by cell every pass keeps neighbours close in memory. The counting sort is stable, so
 // sorting an already sorted array leaves it unchanged (results do not depend on extra sorts).
+//
+// The walk over the candidates of a cell's 3 x 3 block is one HF_HD template (for_each_candidate)
+// over a raw view of the grid, shared by the interaction pass and the sampling at points.
 #pragma once
 #include <cmath>
 #include <cstdint>
 #include <vector>
 
+#include "common.hpp"
+
 namespace hf {
+
+HF_HD int imin(int a, int b) { return a < b ? a : b; }
+HF_HD int imax(int a, int b) { return a > b ? a : b; }
+
+// What a neighbour walk reads of the grid.
+struct CellView {
+    const uint32_t* begin;  // begin[c] .. begin[c+1]: the sorted particles of cell c
+    int nx, nz;
+    double x0, z0, size;
+};
+
+// Calls visit(b) for every particle b in the cells around cell (cx, cz), cells outside the
+// grid left out (a point may lie outside it; a particle's own cell never does).
+template <class Visit>
+HF_HD void for_each_candidate(const CellView& g, int cx, int cz, Visit& visit) {
+    const int c_lo = imax(cx - 1, 0), c_hi = imin(cx + 1, g.nx - 1);
+    if (c_lo > c_hi) return;
+    for (int row = imax(cz - 1, 0); row <= imin(cz + 1, g.nz - 1); ++row) {
+        const uint32_t b1 = g.begin[row * g.nx + c_hi + 1];
+        for (uint32_t b = g.begin[row * g.nx + c_lo]; b < b1; ++b) visit(b);
+    }
+}
 
 struct CellGrid {
     double x0 = 0, z0 = 0;   // lower-left corner
@@ -26,6 +53,7 @@ struct CellGrid {
         begin.assign((size_t)nx * nz + 2, 0);
     }
     int ncells() const { return nx * nz; }
+    CellView view() const { return {begin.data(), nx, nz, x0, z0, size}; }
 
     // Cell of a point, or ncells() (the excluded bucket) when it is outside the grid.
     uint32_t cell_of(double x, double z) const {

@@ -46,17 +46,19 @@
 
 namespace hf {
 
+// Set field by field from Python (waves2dv.model); the defaults live in the case schema only,
+// so these start at zero.
 struct WaveModelParams {
-    int nx = 0;          // cells
-    int layers = 1;      // K
-    double dx = 1.0;     // [m]
-    double g = 9.81;
-    double manning = 0.0;  // Manning n [s m^-1/3] on the bed layer
-    bool nonhydrostatic = true;
-    double min_depth = 1e-4;  // [m] below it a cell is dry and a face closed
-    bool breaking = true;     // hydrostatic front approximation
-    double alpha = 0.6;       // onset: d zeta/dt > alpha sqrt(g h)
-    double beta = 0.3;        // persistence next to a breaking column: d zeta/dt > beta sqrt(g h)
+    int nx = 0;             // cells
+    int layers = 0;         // K
+    double dx = 0.0;        // [m]
+    double g = 0.0;         // [m/s^2]
+    double manning = 0.0;   // Manning n [s m^-1/3] on the bed layer
+    bool nonhydrostatic = false;
+    double min_depth = 0.0; // [m] below it a cell is dry and a face closed
+    bool breaking = false;  // hydrostatic front approximation
+    double alpha = 0.0;     // onset: d zeta/dt > alpha sqrt(g h)
+    double beta = 0.0;      // persistence next to a breaking column: d zeta/dt > beta sqrt(g h)
 };
 
 class WaveModel {

@@ -1,0 +1,102 @@
+// Per-particle bodies of the two neighbour passes, over raw views (STYLE.md example 11): the
+// interaction pass (continuity, momentum, kernel gradient correction; interaction.hpp has the
+// pair physics) and the kernel sums at sampling points. Both walk neighbours with
+// for_each_candidate (neighbours.hpp), so the OpenMP loops of the engine and a CUDA kernel call
+// the same code.
+#pragma once
+#include <cmath>
+
+#include "common.hpp"
+#include "interaction.hpp"
+#include "kernel.hpp"
+#include "neighbours.hpp"
+#include "particles.hpp"
+
+namespace hf {
+
+// What the interaction pass reads of all particles: double positions for accepted pairs, float
+// positions relative to the grid for the cheap support test of candidates, the packed neighbour
+// state, the types and the sorted cell numbers.
+struct InteractionView {
+    const double *x, *z;
+    const float *xf, *zf;
+    const uint8_t* type;
+    const NeighbourState* ns;
+    const uint32_t* cell;
+};
+
+// Pressure from the EOS once per particle, packed with velocity and density for the pair loop.
+HF_HD NeighbourState pack_neighbour_state(const ParticleView& v, long i, const Params& p) {
+    const float rho = v.rho[i];
+    const float pr = tait_pressure(rho, p);
+    return {v.vx[i], v.vz[i], rho, 1.0f / rho, pr, pr * v.bxx[i], pr * v.bxz[i], pr * v.bzz[i]};
+}
+
+// The limits of the time step found at one particle (fluid only; zero elsewhere).
+struct PassLimits {
+    double force2, visc;
+};
+
+// Particle a's sums over its neighbours (fluid-fluid and fluid-boundary pairs only), stored as
+// its acceleration, density rate and correction matrix. The particle itself is not skipped: its
+// pair terms are exactly zero (r_ab = v_ab = 0).
+HF_HD PassLimits interact_particle(long a, const InteractionView& in, const CellView& g,
+                                   const PairConstants& c, const ParticleView& out) {
+    const double xa = in.x[a], za = in.z[a];
+    const float xfa = in.xf[a], zfa = in.zf[a];
+    const NeighbourState sa = in.ns[a];
+    const bool fluid_a = in.type[a] == FLUID;
+    PairSums sums{};
+    auto visit = [&](uint32_t b) {
+        const float fx = xfa - in.xf[b], fz = zfa - in.zf[b];
+        if (fx * fx + fz * fz >= c.support2) return;
+        const bool fluid_b = in.type[b] == FLUID;
+        if (!fluid_a && !fluid_b) return;
+        const float dx = (float)(xa - in.x[b]), dz = (float)(za - in.z[b]);
+        add_pair(dx, dz, dx * dx + dz * dz, sa, in.ns[b],
+                 fluid_b ? c.mass_fluid : c.mass_bound, fluid_a && fluid_b, c, sums);
+    };
+    for_each_candidate(g, (int)(in.cell[a] % g.nx), (int)(in.cell[a] / g.nx), visit);
+    out.ax[a] = sums.ax;
+    out.az[a] = sums.az;
+    out.drho[a] = sums.drho;
+    if (!fluid_a) return {0.0, 0.0};
+    // This pass's matrix corrects the next pass (half a step later: positions move by 1e-3 dp
+    // in between), so the correction needs no neighbour loop of its own.
+    if (c.gradient_correction == GRADIENT_KGC)
+        set_correction(sums.m, out.bxx[a], out.bxz[a], out.bzz[a]);
+    const double fx = sums.ax + c.gx, fz = sums.az + c.gz;
+    return {fx * fx + fz * fz, (double)sums.visc_max};
+}
+
+// Kernel sums at a point over fluid particles:
+// [sum V_b W, sum V_b W vx_b, sum V_b W vz_b, sum V_b W (P_b + rho_b g.(x - x_b))], V_b = m_b/rho_b.
+struct PointSums {
+    float w, u, v, p;
+};
+
+HF_HD PointSums sample_point(double px, double pz, const ParticleView& s, const CellView& g,
+                             const Params& p) {
+    const float support2 = 4.0f * p.h * p.h;
+    PointSums out{0.0f, 0.0f, 0.0f, 0.0f};
+    auto visit = [&](uint32_t b) {
+        if (s.type[b] != FLUID) return;
+        const float dx = (float)(px - s.x[b]), dz = (float)(pz - s.z[b]);
+        const float r2 = dx * dx + dz * dz;
+        if (r2 >= support2) return;
+        const float vw = p.mass_fluid / s.rho[b] * wendland_w(sqrtf(r2) / p.h, p.kernel_alpha);
+        out.w += vw;
+        out.u += vw * s.vx[b];
+        out.v += vw * s.vz[b];
+        // Each particle's pressure carried to the point along the hydrostatic gradient,
+        // p_b + rho_b g.(x_k - x_b) (Adami, Hu & Adams 2012, JCP 231, eq. 27, with the point at
+        // rest): a point near a wall or the surface sees neighbours on one side only, whose
+        // Shepard centroid is off the point by up to a dp or so.
+        out.p += vw * (tait_pressure(s.rho[b], p) + s.rho[b] * (p.gx * dx + p.gz * dz));
+    };
+    for_each_candidate(g, (int)floor((px - g.x0) / g.size), (int)floor((pz - g.z0) / g.size),
+                       visit);
+    return out;
+}
+
+}  // namespace hf
