@@ -18,7 +18,8 @@ from pathlib import Path
 import numpy as np
 
 from hybridflume.io.swash import read_swash_output
-from hybridflume.waves2dv import NonHydrostaticFlume, RegularIncident
+from hybridflume.waves.kinematics import stokes_kinematics
+from hybridflume.waves2dv import NonHydrostaticFlume
 
 SWASH = Path(__file__).resolve().parents[1] / ".." / "shared" / "validation" / "swash_output" \
     / "swash701_regular_2layers"
@@ -42,7 +43,7 @@ def main() -> None:
         print(f"SWASH 7.01, 2 layers: H at x = {GAUGES}: {np.round(ref, 4)} m")
     for layers in (2, 3):
         flume = NonHydrostaticFlume(np.full(1400, 0.66), 0.025, layers,
-                                    RegularIncident(0.15, 2.0, 0.66, layers, ramp_time=4.0),
+                                    stokes_kinematics(0.15, 2.0, 0.66, ramp_time=4.0),
                                     sponge_width=13.57)
         t0 = time.perf_counter()
         ds = flume.run(args.tmax, GAUGES, 0.05)

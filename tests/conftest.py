@@ -78,13 +78,10 @@ WAVE2 = PaperWave(0.10, 3.0, 1.5, (13.6, 14.7, 16.0), (14.7, -0.59), 36.5, 26.0,
 def paper_wave_case(wave: PaperWave, dp: float, tmax: float, length: float | None = None,
                     damping_x0: float | None = None, order: int = 2,
                     ramp_time: float | None = None, **numerics) -> dict:
-    """The case of one :class:`PaperWave` (Madsen's 2nd-order paddle unless order = 1).
-    No artificial viscosity between fluid and bed (viscoboundfactor = 0): at these resolutions
-    it acts as a bed boundary layer centimetres thick that damps the waves (measured: 5-7 %
-    lower heights at 6-7 m for Wave #1 at H/dp = 3.75)."""
+    """The case of one :class:`PaperWave` (Madsen's 2nd-order paddle unless order = 1), with
+    the default numerics (viscoboundfactor 0: validation/viscoboundfactor)."""
     length = wave.length if length is None else length
     damping_x0 = wave.damping_x0 if damping_x0 is None else damping_x0
-    numerics.setdefault("viscoboundfactor", 0.0)
     gauges = [{"name": f"wg{i + 1}", "kind": "elevation", "x": x}
               for i, x in enumerate(wave.gauges)]
     gauges.append({"name": "vg", "kind": "velocity", "x": wave.velocity_gauge[0],

@@ -1,10 +1,11 @@
 """Waves over a submerged bar (Beji & Battjes 1993; Luth et al. 1994) with the wave model.
 
-Set-up as in ../shared/validation/beji_battjes/README: still depth 0.4 m, bar rising 1:20 from
-x = 6 to 12 m up to 0.1 m depth, flat to 14 m, falling 1:10 to 17 m; regular waves T = 2.02 s
-(Stokes 2nd order at the boundary, height matched to WG4), 2 layers, dx = 0.02 m, sponge
-behind 30 m. Model and measurements are aligned once in time at WG4; each gauge's correlation
-must reach that of SWASH 7.01 with the same layers and resolution.
+Set-up as in the shared validation README (data in validation/data/beji_battjes): still depth
+0.4 m, bar rising 1:20 from x = 6 to 12 m up to 0.1 m depth, flat to 14 m, falling 1:10 to
+17 m; regular waves T = 2.02 s (Stokes 2nd order at the boundary, height matched to WG4),
+2 layers, dx = 0.02 m, sponge behind 30 m. Model and measurements are aligned once in time at
+WG4; each gauge's correlation must reach that of SWASH 7.01 with the same layers and
+resolution.
 """
 
 from pathlib import Path
@@ -12,21 +13,21 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from hybridflume.waves2dv import NonHydrostaticFlume, RegularIncident
+from hybridflume.waves.kinematics import stokes_kinematics
+from hybridflume.waves2dv import NonHydrostaticFlume
 
 from conftest import best_time_shift
 
-DATA = Path(__file__).resolve().parents[1] / ".." / "shared" / "validation" / "beji_battjes"
+DATA = Path(__file__).resolve().parents[1] / "validation" / "data" / "beji_battjes"
 GAUGES = {4: 10.5, 5: 12.5, 6: 13.5, 7: 14.5, 8: 15.7, 9: 17.3, 10: 19.0, 11: 21.0}
 SWASH_701 = {4: 0.996, 5: 0.957, 6: 0.843, 7: 0.621, 8: 0.874, 9: 0.813, 10: 0.862, 11: 0.829}
 
 
-@pytest.mark.skipif(not DATA.exists(), reason=f"validation data not found at {DATA}")
 def test_beji_battjes_bar_correlations_reach_swash():
     dx = 0.02
     x = (np.arange(int(40.0 / dx)) + 0.5) * dx
     depth = -np.interp(x, [0, 6, 12, 14, 17, 40], [-0.4, -0.4, -0.1, -0.1, -0.4, -0.4])
-    flume = NonHydrostaticFlume(depth, dx, 2, RegularIncident(0.0213, 2.02, 0.4, 2, 4.0),
+    flume = NonHydrostaticFlume(depth, dx, 2, stokes_kinematics(0.0213, 2.02, 0.4, ramp_time=4.0),
                                 sponge_width=10.0)
     ds = flume.run(45.0, list(GAUGES.values()), 0.01)
     t, eta_cm = ds["time"].values, 100 * ds["eta"].values

@@ -2,8 +2,11 @@
 
 Column of width a and height 2a (n^2 = 2, as their a = 2.25 in series), front position
 Z = x_front / a against T = t sqrt(2 g / a); values as tabulated from Martin & Moyce (1952) in
-Koshizuka & Oka (1996) and many SPH papers since. The artificial viscosity is alpha = 0.1, the
-value DualSPHysics uses for its dam-break cases (the wave cases use 0.01). The front is the
+Koshizuka & Oka (1996) and many SPH papers since. The artificial viscosity is DualSPHysics'
+for its dam-break case: alpha = 0.1 (the wave cases use 0.01), with the bed and walls included
+(ViscoBoundFactor 1). Without viscosity at the walls (viscoboundfactor 0, the default) the
+front leads by 5.6 % on average and at most 10.9 %, against 4.6 and 10.0 % with it
+(validation/viscoboundfactor). The front is the
 farthest fluid particle plus half a spacing (the particle's own extent).
 """
 
@@ -24,7 +27,8 @@ N_ACROSS = 25
 
 @pytest.fixture(scope="module")
 def dam_break():
-    model = SPHModel(validate_case(dam_break_case(a=A, n=N_ACROSS, visco=0.1)))
+    model = SPHModel(validate_case(dam_break_case(a=A, n=N_ACROSS, visco=0.1,
+                                                  viscoboundfactor=1.0)))
     mass0 = model.fluid_mass()
     fronts = []
     for T, _ in MARTIN_MOYCE:

@@ -1,7 +1,7 @@
 """Regular waves over a submerged bar (Dingemans 1994, Delft Hydraulics report H1684, case A)
 with the wave model: the test for harmonic generation on the bar and their release behind it.
 
-Set-up from the measurements in ../shared/validation/dingemans (columns time, x1..x6; the
+Set-up from the measurements in validation/data/dingemans (columns time, x1..x6; the
 elevation is the column less the still depth 0.8 m): bed rising 1:20 from x = 11.01 to
 23.04 m up to 0.2 m depth, flat to 27.04 m, falling 1:10 to 33.07 m; gauges at x = 3.04,
 9.44, 20.04, 26.04, 30.44 and 37.04 m. The period is the record's: T = 2.857 s (2.02 s in
@@ -19,16 +19,16 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from hybridflume.waves2dv import NonHydrostaticFlume, RegularIncident
+from hybridflume.waves.kinematics import stokes_kinematics
+from hybridflume.waves2dv import NonHydrostaticFlume
 
 from conftest import best_time_shift
 
-DATA = Path(__file__).resolve().parents[1] / ".." / "shared" / "validation" / "dingemans"
+DATA = Path(__file__).resolve().parents[1] / "validation" / "data" / "dingemans"
 GAUGES = [3.04, 9.44, 20.04, 26.04, 30.44, 37.04]
 PERIOD, STILL_DEPTH, LAYERS = 2.857, 0.8, 3
 
 
-@pytest.mark.skipif(not DATA.exists(), reason=f"validation data not found at {DATA}")
 def test_dingemans_bar_wave_shape_and_height_at_every_gauge():
     record = np.loadtxt(DATA / "Dingemans.csv", delimiter=",", skiprows=1)
     window = (record[:, 0] >= 40.0) & (record[:, 0] <= 70.0)  # steady at every gauge
@@ -37,7 +37,7 @@ def test_dingemans_bar_wave_shape_and_height_at_every_gauge():
     dx = 0.04
     x = (np.arange(int(60.0 / dx)) + 0.5) * dx
     bed = np.interp(x, [0, 11.01, 23.04, 27.04, 33.07, 60], [0, 0, 0.6, 0.6, 0, 0])
-    incident = RegularIncident(0.041, PERIOD, STILL_DEPTH, LAYERS, 2 * PERIOD)
+    incident = stokes_kinematics(0.041, PERIOD, STILL_DEPTH, ramp_time=2 * PERIOD)
     flume = NonHydrostaticFlume(STILL_DEPTH - bed, dx, LAYERS, incident, sponge_width=15.0)
     ds = flume.run(70.0, GAUGES, 0.025)
 

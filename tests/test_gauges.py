@@ -5,6 +5,7 @@ import pytest
 
 from hybridflume.case.geometry import FLUID
 from hybridflume.case.schema import validate_case
+from hybridflume.case.setup import resolve_setup
 from hybridflume.sph import SPHModel
 from hybridflume.sph.gauges import GaugeSet, runup_stations, surface_elevation, waterline
 
@@ -15,7 +16,7 @@ def _gauges(data, gauges):
     data["gauges"] = gauges
     case = validate_case(data)
     model = SPHModel(case)
-    return model, GaugeSet(case, model.particles)
+    return model, GaugeSet(case, model.setup, model.particles)
 
 
 def _values(model, gauges):
@@ -113,8 +114,9 @@ def test_runup_stations_follow_the_surface_in_steps_of_half_a_spacing():
     dp = 0.02
     case = validate_case(_beach(dp, structures=[{"name": "wall", "kind": "vertical_wall",
                                                  "x": 2.0, "thickness": 0.1, "crest": 0.25}]))
-    x, z = runup_stations(case, 0.5, 2.05)
-    h = case.numerics.h
+    setup = resolve_setup(case)
+    x, z = runup_stations(case, setup, 0.5, 2.05)
+    h = setup.h
     assert x.shape[1] == 5 and 2 * h - dp < 2.5 * dp < 2 * h  # 0.5 ... 2.5 dp at coefh 1.2
     step = np.hypot(np.diff(x[:, 0]), np.diff(z[:, 0]))
     assert np.median(step) == pytest.approx(0.5 * dp, rel=1e-6)

@@ -3,15 +3,16 @@
 import numpy as np
 import pytest
 
-from hybridflume.case.geometry import BOUNDARY, FLUID, boundary_layers, build_particles
+from hybridflume.case.geometry import BOUNDARY, FLUID
 from hybridflume.case.schema import validate_case
+from hybridflume.case.setup import resolve
 
 from conftest import tank_case
 
 
 def test_flat_tank_fluid_fills_the_water_exactly():
     case = validate_case(tank_case(depth=0.3, length=0.9, dp=0.015))
-    ps = build_particles(case)
+    _, ps = resolve(case)
     fluid = ps.type == FLUID
     # Each fluid particle stands for a dp x dp cell inside the water: count * dp^2 = d * L.
     assert fluid.sum() * 0.015**2 == pytest.approx(0.3 * 0.9, rel=1e-9)
@@ -22,16 +23,16 @@ def test_flat_tank_fluid_fills_the_water_exactly():
 
 def test_boundary_covers_the_kernel_support():
     case = validate_case(tank_case(dp=0.015))
-    ps = build_particles(case)
-    nlay = boundary_layers(case)
-    assert nlay * 0.015 >= 2 * case.numerics.h
+    setup, ps = resolve(case)
+    nlay = setup.boundary_layers
+    assert nlay * 0.015 >= 2 * setup.h
     bed = (ps.type == BOUNDARY) & (ps.x > 0.2) & (ps.x < 0.8)
     assert len(np.unique(np.round(ps.z[bed], 6))) == nlay
 
 
 def test_initial_density_is_hydrostatic():
     case = validate_case(tank_case(depth=0.3, dp=0.015))
-    ps = build_particles(case)
+    _, ps = resolve(case)
     fluid = ps.type == FLUID
     c0 = 20.0 * np.sqrt(9.81 * 0.3)
     B = c0**2 * 1000.0 / 7.0
@@ -47,7 +48,7 @@ def test_dike_keeps_polder_dry_and_tags_structure():
                            "crest": 0.1, "crest_width": 0.4, "parapet_height": 0.05,
                            "parapet_width": 0.04}]
     case = validate_case(data)
-    ps = build_particles(case)
+    _, ps = resolve(case)
     fluid = ps.type == FLUID
     x_crest = 1.5 + 2.0 * 0.4
     assert ps.x[fluid].max() < x_crest          # nothing behind the dike

@@ -59,7 +59,8 @@ def test_log_and_summary(run_dir):
     log = (run_dir / "run.log").read_text()
     assert "fluid" in log and "removed" in log and "finished" in log
     summary = json.loads((run_dir / "run_summary.json").read_text())
-    assert summary["steps"] > 0 and summary["ns_per_particle_step"] > 0
+    assert summary["steps"] > 0 and summary["ns_per_unit_step"] > 0
+    assert summary["solver"] == "sph" and summary["unit"] == "particle-step"
 
 
 def test_vtp_round_trip(tmp_path):

@@ -105,6 +105,7 @@ def test_animation_of_the_snapshots(small_run, tmp_path):
 
 def test_target_wave_of_an_irregular_wavemaker():
     from hybridflume.case.schema import validate_case
+    from hybridflume.case.setup import resolve_setup
     from hybridflume.report.figures import theory
     from hybridflume.sph.wavemaker import make_paddle
     from hybridflume.waves.bound import bound_long_wave
@@ -115,10 +116,43 @@ def test_target_wave_of_an_irregular_wavemaker():
     data["wavemaker"] = {"type": "irregular", "x": 0.0, "hm0": 0.1, "tp": 2.0, "components": 32,
                          "seed": 3, "order": 2, "ramp_time": 2.0}
     case = validate_case(data)
-    paddle = make_paddle(case)
-    eta, label = theory(case, paddle)
+    setup = resolve_setup(case)
+    paddle = make_paddle(case, setup)
+    eta, label = theory(case, setup)
     assert label == "linear components + bound long wave"
     t = np.linspace(4.0, 30.0, 500)
     c = paddle.components
     expected = c.eta(t) + bound_long_wave(c, 0.66, t)
     np.testing.assert_allclose(eta(0.0, t), expected, atol=1e-12)
+
+
+def test_the_report_shows_the_recorded_body_motion_not_a_rebuilt_signal(small_run, tmp_path):
+    """The piston's displacement and velocity are recorded with every gauge sample; the
+    report plots that record. A run whose recorded motion differs from the paddle's signal
+    (a paddle corrected in the loop) shows the recorded one."""
+    import netCDF4
+
+    from hybridflume.case.setup import load_run_setup
+    from hybridflume.io.rundir import load_run_case
+    from hybridflume.report.figures import body_motion, moving_bodies
+    from hybridflume.sph.wavemaker import make_paddle
+
+    case = load_run_case(small_run)
+    paddle = make_paddle(case, load_run_setup(small_run, case))
+    with xr.open_dataset(small_run / "gauges.nc") as ds:
+        t, dx = ds["time"].values, ds["wavemaker_dx"].values
+        assert ds["wavemaker_dx"].attrs["body"] == "wavemaker"
+    # As prescribed, the record is the paddle's path (to the float32 step of the velocity).
+    np.testing.assert_allclose(dx, paddle.displacement(t), atol=1e-6)
+    steered = tmp_path / "steered"
+    shutil.copytree(small_run, steered)
+    with netCDF4.Dataset(steered / "gauges.nc", "a") as nc:
+        nc["wavemaker_dx"][:] = 0.5 * dx + 0.01 * np.sin(3.0 * t)
+    with xr.open_dataset(steered / "gauges.nc") as ds:
+        gauges = ds.load()
+    assert moving_bodies(gauges) == ["wavemaker"]
+    line = body_motion(gauges, ["wavemaker"]).axes[0].lines[0]
+    np.testing.assert_allclose(line.get_ydata(), 0.5 * dx + 0.01 * np.sin(3.0 * t))
+    result = runner.invoke(app, ["report", str(steered)])
+    assert result.exit_code == 0, result.output
+    assert "<h2>Moving bodies</h2>" in (steered / "report.html").read_text()

@@ -73,11 +73,11 @@ def test_resume_after_kill_equals_uninterrupted_run(tmp_path):
     assert "resumed at t" in (killed / "run.log").read_text()
 
     # Resuming a finished run only re-reads it; its summary keeps the cost of the whole run.
-    cost = json.loads((whole / "run_summary.json").read_text())["ns_per_particle_step"]
+    cost = json.loads((whole / "run_summary.json").read_text())["ns_per_unit_step"]
     subprocess.run([sys.executable, "-m", "hybridflume", "run", "--resume", str(whole),
                     "--quiet"], check=True, capture_output=True)
     summary = json.loads((whole / "run_summary.json").read_text())
-    assert summary["ns_per_particle_step"] == pytest.approx(cost, rel=0.05)
+    assert summary["ns_per_unit_step"] == pytest.approx(cost, rel=0.05)
 
 
 def _resume_message(run_dir):

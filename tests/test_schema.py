@@ -7,7 +7,7 @@ import pytest
 
 from hybridflume.case.schema import CaseError, CaseWarning, load_case, validate_case
 
-from conftest import small_dike_case, tank_case
+from conftest import small_dike_case, tank_case, wave1_case
 
 
 def _error(data) -> str:
@@ -127,6 +127,18 @@ def test_structure_names_unique_and_not_reserved():
     data["structures"] = [wall, copy.deepcopy(wall)]
     msg = _error(data)
     assert "'tank' is reserved" in msg and "used twice" in msg
+    data = wave1_case()
+    data["structures"] = [dict(wall, name="wavemaker", x=10.0, crest=0.3)]
+    assert "'wavemaker' names the piston" in _error(data)
+
+
+def test_export_stretch_inside_the_flume():
+    data = {"solver": "wave_model", "numerics": {"tmax": 1.0},
+            "domain": {"bathymetry": [[0, -0.5], [10, -0.5]], "x_max": 10.0},
+            "wave_model": {"dx": 0.05, "export": {"x": [8.0, 12.0], "interval": 0.05}}}
+    assert "wave_model.export.x = [8, 12]: outside the flume 0..10" in _error(data)
+    data["wave_model"]["export"]["x"] = [5.0, 4.0]
+    assert "give [x_start, x_end] with x_start < x_end" in _error(data)
 
 
 def test_structure_above_the_tank_top():

@@ -22,7 +22,7 @@ def _run(**numerics):
                       {"name": "tank", "kind": "force", "structure": "tank"}]
     case = validate_case(data)
     model = SPHModel(case)
-    gauges = GaugeSet(case, model.particles)
+    gauges = GaugeSet(case, model.setup, model.particles)
     model.advance_to(2.0)
     return model, dict(zip([v.name for v in gauges.variables], gauges.sample(model.engine),
                            strict=True))
@@ -97,5 +97,5 @@ def test_laminar_viscosity_keeps_the_tank_still_and_limits_dt():
                                    viscotype="laminar", visco=1.0))
     viscous = SPHModel(case)
     viscous.advance_to(0.002)
-    h = case.numerics.h
+    h = viscous.setup.h
     assert viscous.engine.dt_next == pytest.approx(0.2 * h * h / 8.0, rel=1e-6)

@@ -1,5 +1,6 @@
-"""SWASH TABLE readers on real SWASH 11.01A and 7.01 output (../shared/validation/swash_output)."""
+"""SWASH TABLE readers on real SWASH 11.01A and 7.01 output (validation/data/swash_output)."""
 
+import gzip
 from pathlib import Path
 
 import numpy as np
@@ -13,13 +14,11 @@ from hybridflume.io.swash import (
     read_table,
 )
 
-DATA = Path(__file__).resolve().parents[1] / ".." / "shared" / "validation" / "swash_output"
-needs_data = pytest.mark.skipif(not DATA.exists(), reason=f"validation data not found at {DATA}")
+DATA = Path(__file__).resolve().parents[1] / "validation" / "data" / "swash_output"
 REG = DATA / "swash701_regular_2layers"
 REAL = DATA / "swash11_real_run"
 
 
-@needs_data
 def test_command_file_gives_layers_points_and_tables():
     cmds = read_commands(REG / "INPUT")
     assert cmds.layers == 2
@@ -29,9 +28,8 @@ def test_command_file_gives_layers_points_and_tables():
     assert table.interval == 0.05
 
 
-@needs_data
 def test_stab_layer_and_interface_quantities():
-    ds = read_swash_output(REG / "INPUT", REG / "velk_vz.tbl")
+    ds = read_swash_output(REG / "INPUT", REG / "velk_vz.tbl.gz")
     assert dict(ds.sizes) == {"time": 801, "point": 11, "layer": 2, "interface": 3}
     np.testing.assert_allclose(ds["x"], [2, 4, 6, 6.5, 7.1, 8, 10, 12, 15, 18, 20], rtol=1e-6)
     assert ds["time"].values[-1] == pytest.approx(40.0)
@@ -45,41 +43,37 @@ def test_stab_layer_and_interface_quantities():
     assert corr > 0.95
 
 
-@needs_data
 def test_nohead_and_stab_of_the_same_run_agree():
-    stab = read_swash_output(REG / "INPUT", REG / "velk_vz.tbl")
-    nohead = read_swash_output(REG / "INPUT", REG / "watl.tbl")
+    stab = read_swash_output(REG / "INPUT", REG / "velk_vz.tbl.gz")
+    nohead = read_swash_output(REG / "INPUT", REG / "watl.tbl.gz")
     np.testing.assert_allclose(nohead["eta"], stab["eta"], atol=1e-7)
 
 
-@needs_data
 def test_nohead_without_time_column_uses_the_output_interval():
-    ds = read_swash_output(REAL / "INPUT", REAL / "wg01.txt")
+    ds = read_swash_output(REAL / "INPUT", REAL / "wg01.txt.gz")
     assert ds.sizes["time"] == 4801 and ds["time"].values[-1] == pytest.approx(480.0)
     assert float(ds["x"][0]) == 5.0
     assert {"eta", "u", "v"} <= set(ds.data_vars)
 
 
-@needs_data
 def test_head_layout_names_its_columns(tmp_path):
-    rows = (REG / "watl.tbl").read_text().splitlines()
+    rows = gzip.decompress((REG / "watl.tbl.gz").read_bytes()).decode().splitlines()
     head = tmp_path / "watl_head.tbl"
     head.write_text("%\n% Run:a2L  Table:gauges  SWASH version:7.01\n%\n"
                     "%       Tsec          Xp            Watlev\n"
                     "%       [s]           [m]           [m]\n%\n" + "\n".join(rows) + "\n")
     ds = read_table(head)
-    ref = read_swash_output(REG / "INPUT", REG / "watl.tbl")
+    ref = read_swash_output(REG / "INPUT", REG / "watl.tbl.gz")
     np.testing.assert_array_equal(ds["eta"], ref["eta"])
 
 
-@needs_data
 def test_time_codes_and_errors(tmp_path):
     np.testing.assert_allclose(hhmmss_to_seconds([130.5, 10000.0, 235959.25]),
                                [90.5, 3600.0, 86399.25])
     with pytest.raises(SwashFormatError, match="pass quantities"):
-        read_table(REG / "watl.tbl")
+        read_table(REG / "watl.tbl.gz")
     with pytest.raises(SwashFormatError, match="do not fill rows of 4"):
-        read_table(REG / "watl.tbl", quantities=["TSEC", "XP", "VEL"])
+        read_table(REG / "watl.tbl.gz", quantities=["TSEC", "XP", "VEL"])
 
 
 def test_export_swash_writes_a_command_file_our_reader_understands(tmp_path):

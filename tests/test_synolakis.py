@@ -4,7 +4,7 @@ Depth d = 1 m, flat bed, then the beach rising 1:19.85 through the still water l
 solitary wave (H/d = 0.0185, non-breaking) starts with its crest arccosh(sqrt 20)/gamma before
 the toe (the NTHMP benchmark set-up, gamma = sqrt(3H/4d^3)). The run-up R is the highest bed
 level that gets wet (water deeper than 1e-3 d); compared with the laboratory run-up of
-../shared/validation/synolakis/nthmp_lab/Lab_runup.txt at the same H/d.
+validation/data/synolakis/nthmp_lab/Lab_runup.txt at the same H/d.
 """
 
 from pathlib import Path
@@ -14,7 +14,7 @@ import pytest
 
 from hybridflume.waves2dv import NonHydrostaticFlume
 
-DATA = Path(__file__).resolve().parents[1] / ".." / "shared" / "validation" / "synolakis"
+DATA = Path(__file__).resolve().parents[1] / "validation" / "data" / "synolakis"
 COT_BETA, D, G = 19.85, 1.0, 9.81
 
 
@@ -42,14 +42,12 @@ def model_run_up(hd: float, layers: int, t_star_end: float, dx: float = 0.025,
     return run_up / D
 
 
-@pytest.mark.skipif(not DATA.exists(), reason=f"validation data not found at {DATA}")
 def test_non_breaking_run_up_within_10_percent_of_the_lab():
     # Until the wave has run 15 d past the shoreline, plus 40 in t* for the run-up (d = 1 m).
     assert model_run_up(0.0185, 2, COT_BETA + 15.0 + 40.0) == pytest.approx(
         lab_run_up(0.0185, 0.0011), rel=0.10)
 
 
-@pytest.mark.skipif(not DATA.exists(), reason=f"validation data not found at {DATA}")
 def test_breaking_run_up_within_15_percent_of_the_lab_and_the_backwash_completes():
     # H/d = 0.3 breaks on the slope (hydrostatic front approximation); lab R/d 0.530 (mean of
     # the 9 runs within 0.03). Measured with 3 layers: R/d 0.537-0.538 (+1 %) whatever the

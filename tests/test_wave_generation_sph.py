@@ -36,7 +36,7 @@ def run_gauges(case) -> tuple[np.ndarray, dict[str, np.ndarray], float]:
     import time
 
     model = SPHModel(case)
-    gauges = GaugeSet(case, model.particles)
+    gauges = GaugeSet(case, model.setup, model.particles)
     times, values = [], []
     wall = time.perf_counter()
     for n in range(int(round(case.numerics.tmax / SAMPLE)) + 1):
@@ -156,7 +156,7 @@ def test_goring_paddle_makes_the_solitary_wave():
     paddle = SolitaryPaddle(height, depth)
     # The tank ends 0.9 m past the last gauge: what the end wall reflects is back there after
     # the wave's half-height tail has passed (tmax).
-    data = {"numerics": {"dp": depth / 10, "tmax": 2.2, "viscoboundfactor": 0.0},
+    data = {"numerics": {"dp": depth / 10, "tmax": 2.2},
             "domain": {"bathymetry": [[-0.2, -depth], [2.3, -depth]], "x_min": -0.2,
                        "x_max": 2.3, "z_top": 0.2},
             "wavemaker": {"type": "solitary", "x": 0.0, "height": height},

@@ -6,9 +6,19 @@ import pytest
 from hybridflume import _core
 from hybridflume.analysis.spectral import harmonic_fit
 from hybridflume.waves.dispersion import wavenumber
-from hybridflume.waves2dv import NonHydrostaticFlume, RegularIncident
+from hybridflume.waves.kinematics import irregular_kinematics, stokes_kinematics
+from hybridflume.waves2dv import NonHydrostaticFlume
 
 G, D = 9.81, 1.0
+
+
+def _core_params(nx: int, layers: int, dx: float, **settings):
+    """The core's parameters set as the driver sets them (the core holds no defaults)."""
+    p = _core.WaveModelParams()
+    p.nx, p.layers, p.dx, p.g, p.min_depth, p.nonhydrostatic = nx, layers, dx, G, 1e-4, True
+    for name, value in settings.items():
+        setattr(p, name, value)
+    return p
 
 
 def _standing_wave(kd: float, layers: int, periods: int = 20, steps_per_period: int = 200):
@@ -16,8 +26,7 @@ def _standing_wave(kd: float, layers: int, periods: int = 20, steps_per_period: 
     k = kd / D
     L = 2 * np.pi / k
     n = 40
-    p = _core.WaveModelParams()
-    p.nx, p.layers, p.dx = n, layers, L / n
+    p = _core_params(n, layers, L / n)
     model = _core.WaveModel(p, np.full(n, D))
     x = (np.arange(n) + 0.5) * L / n
     a = 1e-3 * D
@@ -58,8 +67,7 @@ def test_phase_speed_against_linear_theory(layers, kd, tolerance):
 
 
 def test_hydrostatic_mode_is_the_shallow_water_limit():
-    p = _core.WaveModelParams()
-    p.nx, p.layers, p.dx, p.nonhydrostatic = 40, 1, 0.5, False
+    p = _core_params(40, 1, 0.5, nonhydrostatic=False)
     model = _core.WaveModel(p, np.full(40, D))
     x = (np.arange(40) + 0.5) * 0.5
     model.zeta = 1e-3 * np.cos(2 * np.pi * x / 20.0)
@@ -75,7 +83,7 @@ def test_generated_regular_wave_height_and_absorbing_sponge():
     period = 2 * np.pi / np.sqrt(G * k * np.tanh(kd))
     H = 2e-3
     flume = NonHydrostaticFlume(np.full(int(9 * 40), D), L / 40, layers,
-                                RegularIncident(H, period, D, layers, ramp_time=2 * period),
+                                stokes_kinematics(H, period, D, ramp_time=2 * period),
                                 sponge_width=3 * L)
     gauges = np.linspace(L, 3 * L, 21)
     ds = flume.run(20 * period, gauges, period / 40)
@@ -112,18 +120,17 @@ def test_solitary_wave_keeps_its_height_over_20_depths(layers):
 def test_jonswap_sea_reaches_the_gauge_with_its_hm0_and_tm10():
     from hybridflume.analysis.spectral import spectral_parameters, variance_spectrum
     from hybridflume.waves.spectra import Spectrum, discretise
-    from hybridflume.waves2dv import SpectralIncident
 
     d, layers, tp = 0.66, 2, 2.0
     comps = discretise(Spectrum(0.05, tp), 100, "uneven", seed=11)
     flume = NonHydrostaticFlume(np.full(1200, d), 0.025, layers,
-                                SpectralIncident(comps, d, layers, ramp_time=5.0),
+                                irregular_kinematics(comps, d, ramp_time=5.0),
                                 sponge_width=10.0)
     ds = flume.run(230.0, [5.0], 0.05)
     # The gauge record and the incident signal over the same 200 s, analysed alike.
     window = slice(30.0, 230.0)
     record = ds["eta"].sel(time=window).values[:, 0]
-    incident = flume.incident(ds["time"].sel(time=window).values)[0]
+    incident = flume.incident.eta(0.0, ds["time"].sel(time=window).values)
 
     def params(series):
         return spectral_parameters(variance_spectrum(series, 20.0, "welch", nperseg=1024),
@@ -144,15 +151,14 @@ def test_second_order_spectral_boundary_carries_the_bound_long_wave():
 
     from hybridflume.waves.bound import bound_long_wave
     from hybridflume.waves.spectra import Spectrum, discretise
-    from hybridflume.waves2dv import SpectralIncident
 
     d, layers, tp, tmax, gauges = 0.4, 2, 2.5, 160.0, [5.0, 15.0]
     comps = discretise(Spectrum(0.08, tp), 100, "uneven", seed=3)
     low_pass = butter(4, 0.5 / tp / 10.0, output="sos")   # f < fp / 2 at 20 Hz sampling
     misfit = {}
     for order in (1, 2):
-        incident = SpectralIncident(comps, d, layers, ramp_time=5.0, order=order,
-                                    min_difference_frequency=1 / tmax)
+        incident = irregular_kinematics(comps, d, order, ramp_time=5.0,
+                                        min_difference_frequency=1 / tmax)
         flume = NonHydrostaticFlume(np.full(1600, d), 0.05, layers, incident,
                                     sponge_width=40.0)
         ds = flume.run(tmax, gauges, 0.05)
@@ -177,8 +183,7 @@ def test_manning_friction_decays_a_uniform_current():
     # Far from the walls a uniform current u0 over depth h only feels the bed:
     # du/dt = -g n^2 |u| u / h^(4/3), so u(t) = u0 / (1 + g n^2 u0 t / h^(4/3)).
     h, u0, n_manning, t_end = 0.5, 0.5, 0.05, 3.0
-    p = _core.WaveModelParams()
-    p.nx, p.layers, p.dx, p.manning, p.nonhydrostatic = 400, 1, 0.1, n_manning, False
+    p = _core_params(400, 1, 0.1, manning=n_manning, nonhydrostatic=False)
     model = _core.WaveModel(p, np.full(400, h))
     model.u = np.concatenate([[0.0], np.full(399, u0), [0.0]])
     model.advance_to(t_end, 0.2, 0.01)

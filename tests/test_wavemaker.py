@@ -6,8 +6,9 @@ import numpy as np
 import pytest
 
 from hybridflume import _core
-from hybridflume.case.geometry import FLUID, boundary_layers, build_particles
+from hybridflume.case.geometry import FLUID
 from hybridflume.case.schema import CaseError, validate_case
+from hybridflume.case.setup import resolve, resolve_setup
 from hybridflume.sph import SPHModel
 from hybridflume.sph.damping import damping_zones
 from hybridflume.sph.model import make_params
@@ -27,7 +28,8 @@ def test_wavemaker_needs_its_wave_parameters():
 def test_damping_length_defaults_to_one_wavelength_and_needs_a_wave_otherwise():
     data = wave1_case()
     data["damping"] = [{"x0": 11.0}]
-    zones = damping_zones(validate_case(data))
+    case = validate_case(data)
+    zones = damping_zones(case, resolve_setup(case))
     assert zones[0][1] == pytest.approx(11.0 + wavelength(2.0, 0.66), rel=1e-12)
     del data["wavemaker"]
     with pytest.raises(CaseError, match=r"damping\[0\].length"):
@@ -36,10 +38,10 @@ def test_damping_length_defaults_to_one_wavelength_and_needs_a_wave_otherwise():
 
 def test_piston_is_a_plate_of_kernel_thickness_with_the_bed_under_its_whole_stroke():
     case = validate_case(wave1_case(dp=0.04))
-    ps = build_particles(case)
+    setup, ps = resolve(case)
     piston = ps.body == 1
     columns = np.unique(np.round(ps.x[piston], 9))
-    assert len(columns) == boundary_layers(case)
+    assert len(columns) == setup.boundary_layers
     first_fluid = ps.x[ps.type == FLUID].min()
     assert first_fluid - columns.max() == pytest.approx(0.04)
     assert 0.5 * (first_fluid + columns.max()) == pytest.approx(0.0)   # the face at x = 0
@@ -47,7 +49,7 @@ def test_piston_is_a_plate_of_kernel_thickness_with_the_bed_under_its_whole_stro
     bed = (ps.body == 0) & (ps.x > -0.6) & (ps.x < 0.2)
     behind = np.concatenate([columns, columns - 0.08])   # the stroke reaches 0.083 m back
     rows_under = [np.sum(bed & (np.abs(ps.x - x) < 1e-9)) for x in behind]
-    assert min(rows_under) >= boundary_layers(case)
+    assert min(rows_under) >= setup.boundary_layers
 
 
 def test_piston_too_close_to_the_end_wall_is_refused():
@@ -64,7 +66,7 @@ def test_piston_follows_the_paddle_displacement_exactly():
     model.advance_to(0.2)
     a = model.arrays()
     x = np.sort(a["x"][a["body"] == 1])
-    e = float(make_paddle(model.case).displacement(model.time))
+    e = float(make_paddle(model.case, model.setup).displacement(model.time))
     assert np.abs(x - x0 - e).max() < 1e-9
     assert e > 1e-3
 
@@ -73,8 +75,8 @@ def test_damping_factor_on_isolated_particles():
     """Particles far apart feel no pair forces: without gravity, one step multiplies their
     velocity by f = 1 - dt beta xi^2, xi = (x - x0)/(x1 - x0) clipped to [0, 1] (eq. 11)."""
     case = validate_case(tank_case(depth=0.3, length=2.0, dp=0.02))
-    ps = build_particles(case)
-    params = make_params(case, ps)
+    setup, ps = resolve(case)
+    params = make_params(case, setup, ps)
     params.gz = 0.0
     x = np.array([0.1, 0.7, 1.0, 1.3, 1.9])
     n = len(x)
@@ -192,9 +194,10 @@ def test_series_paddle_file_is_found_relative_to_the_case(tmp_path):
     data["damping"] = []
     (tmp_path / "case.toml").write_text(tomli_w.dumps(data))
     case = load_case(tmp_path / "case.toml")
-    paddle = make_paddle(case)
+    paddle = make_paddle(case, resolve_setup(case))
     assert paddle.displacement(0.5) == pytest.approx(0.02, rel=1e-3)
     data["wavemaker"]["file"] = "missing.txt"
     (tmp_path / "bad.toml").write_text(tomli_w.dumps(data))
     with pytest.raises(ValueError, match="wavemaker.file = .*missing.txt"):
-        make_paddle(load_case(tmp_path / "bad.toml"))
+        bad = load_case(tmp_path / "bad.toml")
+        make_paddle(bad, resolve_setup(bad))

@@ -13,8 +13,9 @@ from rich.console import Console
 from rich.progress import BarColumn, Progress, TextColumn, TimeRemainingColumn
 from rich.table import Table
 
-from .case.geometry import build_particles, speed_of_sound, wave_model_grid
+from .case.geometry import wave_model_grid
 from .case.schema import CaseError, load_case
+from .case.setup import geometric_setup, resolve
 from .cli_analyse import analyse_app
 
 app = typer.Typer(help="hybridflume: a hybrid numerical wave flume (SPH + wave model).",
@@ -69,54 +70,54 @@ def check(case_path: Annotated[Path, typer.Argument(metavar="CASE")]) -> None:
     if case.solver == "wave_model":
         _check_wave_model(case, case_path)
         return
-    ps = build_particles(case)
+    setup, ps = resolve(case)
     n = case.numerics
-    c0 = speed_of_sound(case, ps.depth_max)
-    dt = n.cflnumber * n.h / c0
+    dt = n.cflnumber * setup.h / setup.c0
     steps = n.tmax / dt
     seconds = steps * len(ps.x) * NS_PER_PARTICLE_STEP * 1e-9
     table = Table(title=f"{case_path}: {case.title}", show_header=False)
     rows = [("fluid particles", f"{ps.n_fluid:,}"), ("boundary particles", f"{ps.n_boundary:,}"),
-            ("dp", f"{n.dp:g} m"), ("h", f"{n.h:.5g} m"), ("c0", f"{c0:.4g} m/s"),
-            ("highest water column", f"{ps.depth_max:.4g} m"),
+            ("dp", f"{n.dp:g} m"), ("h", f"{setup.h:.5g} m"), ("c0", f"{setup.c0:.4g} m/s"),
+            ("highest water column", f"{setup.d_max:.4g} m"),
             ("estimated dt", f"{dt:.3e} s (CFL limit h/c0)"),
             ("estimated steps", f"{steps:,.0f} to tmax = {n.tmax:g} s"),
             ("estimated run time", f"{seconds / 60:.1f} min on 2 cores")]
     if case.wavemaker is not None:
-        rows += _wavemaker_rows(case, case_path)
+        rows += _wavemaker_rows(case, setup, case_path)
     for k, v in rows:
         table.add_row(k, v)
     console.print(table)
 
 
-def _wavemaker_rows(case, case_path: Path) -> list[tuple[str, str]]:
+def _wavemaker_rows(case, setup, case_path: Path) -> list[tuple[str, str]]:
     from .sph.damping import damping_zones
     from .sph.wavemaker import check_piston_room, make_paddle, paddle_excursion, wave_summary
 
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always")
         try:
-            excursion = paddle_excursion(case, make_paddle(case))
-            check_piston_room(case, excursion)
+            excursion = paddle_excursion(case, make_paddle(case, setup))
+            check_piston_room(case, setup, excursion)
         except ValueError as err:
             err_console.print(f"[bold red]invalid case {case_path}:[/] {err}", highlight=False)
             raise typer.Exit(2) from None
-        rows, _ = wave_summary(case, excursion)
+        rows, _ = wave_summary(case, setup, excursion)
     for w in caught:
         err_console.print(f"[yellow]warning:[/] {w.message}", highlight=False)
     rows += [("damping zone", f"x = {x0:g} .. {x1:g} m, beta = {beta:g}")
-             for x0, x1, beta, _, _ in damping_zones(case)]
+             for x0, x1, beta, _, _ in damping_zones(case, setup)]
     return rows
 
 
 def _check_wave_model(case, case_path: Path) -> None:
+    setup = geometric_setup(case)
     try:
-        x, depth = wave_model_grid(case)
+        x, depth = wave_model_grid(case, setup)
     except ValueError as err:
         err_console.print(f"[bold red]invalid case {case_path}:[/] {err}", highlight=False)
         raise typer.Exit(2) from None
     s = case.wave_model
-    dt = s.cflnumber * s.dx / np.sqrt(case.numerics.gravity * depth.max())
+    dt = s.cflnumber * s.dx / np.sqrt(setup.g * depth.max())
     steps = case.numerics.tmax / dt
     seconds = steps * len(x) * s.layers / CELL_LAYER_STEPS_PER_SECOND
     table = Table(title=f"{case_path}: {case.title} (wave model)", show_header=False)
@@ -129,14 +130,14 @@ def _check_wave_model(case, case_path: Path) -> None:
         from .waves.dispersion import wavelength
         from .waves.paddle import check_regular_wave, ursell_number
 
-        L = wavelength(s.incident.period, float(depth[0]))
+        L = wavelength(s.incident.period, float(depth[0]), setup.g)
         rows += [("incident wave", f"H = {s.incident.height:g} m, T = {s.incident.period:g} s,"
                   f" L = {L:.3f} m, kd = {2 * np.pi / L * depth[0]:.3f}, Ursell = "
                   f"{ursell_number(s.incident.height, L, float(depth[0])):.2f}")]
         with warnings.catch_warnings(record=True) as caught:
             warnings.simplefilter("always")
             check_regular_wave(s.incident.height, s.incident.period, float(depth[0]),
-                               s.incident.order)
+                               s.incident.order, setup.g)
         for w in caught:
             err_console.print(f"[yellow]warning:[/] {w.message}", highlight=False)
     for k, v in rows:
@@ -201,17 +202,17 @@ def run(case_path: Annotated[Path | None, typer.Argument(metavar="CASE")] = None
         = None,
         overwrite: Annotated[bool, typer.Option(help="replace the results in the run directory")]
         = False,
+        threads: Annotated[int | None, typer.Option(
+            min=1, help="OpenMP threads (default numerics.threads, else the cores this "
+            "process may use)")] = None,
         quiet: Annotated[bool, typer.Option(help="no progress bar")] = False) -> None:
     """Run a case (SPH or the wave model) into a run directory, or --resume a killed run."""
     from .io.rundir import RunDirExists, load_run_case
-    from .sph.run import SPHRun
-    from .waves2dv.run import WaveModelRun
+    from .runs import open_run
 
     if resume is not None:
         try:
-            case = load_run_case(resume)
-            sim = (WaveModelRun if case.solver == "wave_model" else SPHRun)(
-                case, resume, resume=True)
+            sim = open_run(load_run_case(resume), resume, resume=True, threads=threads)
         except (FileNotFoundError, CaseError) as err:
             err_console.print(f"cannot resume {resume}: {err}")
             raise typer.Exit(2) from None
@@ -219,8 +220,7 @@ def run(case_path: Annotated[Path | None, typer.Argument(metavar="CASE")] = None
         case = _load(case_path)
         run_dir = output if output is not None else Path("runs") / case_path.stem
         try:
-            sim = (WaveModelRun if case.solver == "wave_model" else SPHRun)(
-                case, run_dir, overwrite=overwrite)
+            sim = open_run(case, run_dir, overwrite=overwrite, threads=threads)
         except (RunDirExists, ValueError) as err:
             err_console.print(str(err), highlight=False)
             raise typer.Exit(2) from None
@@ -229,24 +229,16 @@ def run(case_path: Annotated[Path | None, typer.Argument(metavar="CASE")] = None
         raise typer.Exit(2)
 
     tmax = sim.case.numerics.tmax
-    if isinstance(sim, WaveModelRun):
-        summary = sim.run()
-        console.print(f"{sim.run_dir}: {summary['steps']:,} steps, {summary['wall_seconds']:.1f}"
-                      f" s, {summary['cell_layer_steps_per_second']:.3g} cell-layer-steps/s")
-        return
     if quiet:
         summary = sim.run()
     else:
         columns = (TextColumn("[bold]t = {task.fields[t]:.4f} s"), BarColumn(),
                    TextColumn("{task.fields[rate]:.0f} steps/s"), TimeRemainingColumn())
         with Progress(*columns, console=console) as bar:
-            task = bar.add_task("run", total=tmax, t=sim.model.time, rate=0.0,
-                                completed=sim.model.time)
+            task = bar.add_task("run", total=tmax, t=sim.time, rate=0.0, completed=sim.time)
 
             def report(t, _tmax, _steps, rate):
                 bar.update(task, completed=min(t, tmax), t=t, rate=rate)
 
             summary = sim.run(progress=report)
-    console.print(f"{sim.run_dir}: {summary.steps:,} steps, {summary.wall_seconds:.1f} s, "
-                  f"{summary.ns_per_particle_step:.0f} ns per particle-step, "
-                  f"removed {summary.removed}")
+    console.print(f"{sim.run_dir}: {summary.line()}")

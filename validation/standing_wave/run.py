@@ -81,7 +81,7 @@ def standing_wave(dp: float, periods: float, amplitude: float = AMPLITUDE, perio
     tp, ap = times[peaks], modal[peaks]
     gamma = -np.polyfit(tp, np.log(ap), 1)[0]
     n = case.numerics
-    nu_av = n.visco * n.h * model.params.c0 / 8.0
+    nu_av = n.visco * model.setup.h * model.setup.c0 / 8.0
     wave_energy = 0.25 * rho0 * g * amplitude**2 * length
     print("modal velocity peaks (t: amplitude / initial): "
           + " ".join(f"{t:.2f}: {a:.3f}" for t, a in zip(tp, ap, strict=True)))

@@ -15,7 +15,7 @@ import numpy as np
 
 from hybridflume.waves2dv import NonHydrostaticFlume
 
-DATA = Path(__file__).resolve().parents[2] / ".." / "shared" / "validation" / "synolakis"
+DATA = Path(__file__).resolve().parents[1] / "data" / "synolakis"
 COT_BETA, D, G, HD = 19.85, 1.0, 9.81, 0.3
 
 

@@ -32,7 +32,7 @@ from run import overrides_from, run_name, run_resumable  # noqa: E402
 from hybridflume.case.schema import validate_case  # noqa: E402
 from hybridflume.waves.solitary import SolitaryPaddle  # noqa: E402
 
-DATA = HERE.parents[1] / ".." / "shared" / "validation" / "synolakis" / "nthmp_lab"
+DATA = HERE.parents[0] / "data" / "synolakis" / "nthmp_lab"
 COT_BETA, D, HD, G = 19.85, 0.2, 0.3, 9.81
 X_TOE = 15 * D  # [m] from the piston's rest position
 X_SHORE = X_TOE + COT_BETA * D

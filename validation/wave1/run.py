@@ -59,19 +59,21 @@ from hybridflume.analysis.spectral import (  # noqa: E402
 )
 from hybridflume.analysis.zero_crossing import individual_waves  # noqa: E402
 from hybridflume.case.schema import validate_case  # noqa: E402
+from hybridflume.case.setup import resolve_setup  # noqa: E402
 from hybridflume.io.checkpoint import CHECKPOINT  # noqa: E402
 from hybridflume.io.rundir import GAUGES  # noqa: E402
 from hybridflume.sph.run import SPHRun  # noqa: E402
 from hybridflume.sph.wavemaker import make_paddle  # noqa: E402
 from hybridflume.waves.bound import bound_long_wave  # noqa: E402
 from hybridflume.waves.dispersion import G, wavelength, wavenumber  # noqa: E402
+from hybridflume.waves.kinematics import irregular_kinematics  # noqa: E402
 from hybridflume.waves.paddle import (  # noqa: E402
     IrregularPaddle,
     biesel_height_to_stroke,
     subharmonic_stroke,
 )
 from hybridflume.waves.spectra import Components  # noqa: E402
-from hybridflume.waves2dv import NonHydrostaticFlume, SpectralIncident  # noqa: E402
+from hybridflume.waves2dv import NonHydrostaticFlume  # noqa: E402
 from test_wave_generation_sph import (  # noqa: E402
     SAMPLE,
     StreamFunctionWave,
@@ -318,7 +320,7 @@ def nonlinear_reference(case, run_dir: Path) -> tuple[np.ndarray, dict[float, np
         if stale:
             path.unlink()
     if not path.exists():
-        paddle = make_paddle(case)
+        paddle = make_paddle(case, resolve_setup(case))
         xs = sorted(g.x for g in case.gauges if g.kind == "elevation")
         sea = wave_model_sea(paddle.components, paddle.ramp_time, case.numerics.tmax, xs,
                              paddle.order, paddle.min_difference_frequency)
@@ -333,8 +335,8 @@ def wave_model_sea(components: Components, ramp_time: float, tmax: float, xs, or
                    min_difference_frequency: float = 0.0) -> xr.Dataset:
     """The elevation at xs [m] to tmax of the sea of these components on Wave #1's depth, from
     the non-hydrostatic wave model driven at x = 0 (the REFERENCE settings)."""
-    incident = SpectralIncident(components, WAVE1.depth, REFERENCE_LAYERS, ramp_time, order,
-                                min_difference_frequency)
+    incident = irregular_kinematics(components, WAVE1.depth, order, ramp_time=ramp_time,
+                                    min_difference_frequency=min_difference_frequency)
     flume = NonHydrostaticFlume(np.full(round(REFERENCE_FLUME / REFERENCE_DX), WAVE1.depth),
                                 REFERENCE_DX, REFERENCE_LAYERS, incident,
                                 sponge_width=REFERENCE_SPONGE)
@@ -346,7 +348,7 @@ def compare_orders(case, first, second) -> None:
     (bound + parasitic for order 1, bound for order 2), and the order-1 run's long waves less the
     order-2 run's against the parasitic free long wave the 2nd-order correction cancels: the sea
     of both runs is the same, so this difference is the correction's effect alone."""
-    paddle = make_paddle(case)
+    paddle = make_paddle(case, resolve_setup(case))
     for x in long_wave_gauges(case):
         grid, low1 = measured_long_waves(paddle, *first, x, case.numerics.tmax,
                                          case.domain.x_max)
@@ -366,7 +368,7 @@ def irregular_report(case, t: np.ndarray, series: dict[str, np.ndarray],
     """Hm0, Tp and band energies at WG1-3 against the target series and against the nonlinear
     reference (`nonlinear_reference`); long waves at LONG_WAVE_GAUGES against the bound wave and
     the bound + parasitic wave."""
-    paddle = make_paddle(case)
+    paddle = make_paddle(case, resolve_setup(case))
     hm0 = case.wavemaker.hm0
     tmax = min(case.numerics.tmax, t[-1])  # a run still going has a shorter record
     sea = np.arange(SEA_FROM, tmax, SAMPLE)

@@ -21,7 +21,7 @@ import warnings
 import numpy as np
 import xarray as xr
 
-from ..waves.dispersion import wavenumber
+from ..waves.dispersion import G, wavenumber
 
 SINGULAR = 0.05
 
@@ -75,7 +75,8 @@ METHODS = {"goda_suzuki": 2, "mansard_funke": 3, "zelt_skjelbreia": None}
 
 
 def reflection_analysis(eta, x, fs: float, depth: float, method: str = "mansard_funke",
-                        fmin: float | None = None, fmax: float | None = None) -> xr.Dataset:
+                        fmin: float | None = None, fmax: float | None = None,
+                        g: float = G) -> xr.Dataset:
     """Incident and reflected spectra and Kr from gauge records eta[gauge, time] at positions x.
 
     Example
@@ -100,7 +101,7 @@ def reflection_analysis(eta, x, fs: float, depth: float, method: str = "mansard_
         fmin = 0.5 * fp if fmin is None else fmin
         fmax = 3.0 * fp if fmax is None else fmax
     band = (f >= fmin) & (f <= fmax) & (f > 0)
-    k = wavenumber(2 * np.pi * f[band], depth)
+    k = wavenumber(2 * np.pi * f[band], depth, g)
     _warn_singular(x, k, f[band])
     bb = b[:, band]
     rel = x - x[0]

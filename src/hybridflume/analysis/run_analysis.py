@@ -26,9 +26,10 @@ import numpy as np
 import xarray as xr
 
 from ..case.schema import Case, Dike, VerticalWall
+from ..case.setup import Setup, load_run_setup
 from ..io.rundir import GAUGES, load_run_case
+from ..sph.wavemaker import target_kinematics
 from ..waves.dispersion import group_velocity_ratio, wavenumber
-from ..waves.stokes import StokesWave
 from .forces import force_events
 from .overtopping import eurotop_dike, eurotop_vertical_wall, mean_discharge, overtopping_volumes
 from .reflection import reflection_analysis
@@ -72,21 +73,15 @@ def wave_period(case: Case) -> tuple[float | None, float, float | None]:
     return period, src.ramp, height
 
 
-def _depth_at(case: Case, x: float) -> float:
-    bx = [p[0] for p in case.domain.bathymetry]
-    bz = [p[1] for p in case.domain.bathymetry]
-    return float(case.domain.still_water_level - np.interp(x, bx, bz))
-
-
-def default_start(case: Case) -> float:
+def default_start(case: Case, setup: Setup) -> float:
     """Ramp time plus the group travel time to the farthest elevation gauge."""
     period, ramp, _ = wave_period(case)
     xs = [g.x for g in case.gauges if g.kind == "elevation"]
     if period is None or not xs:
         return 0.0
-    x0 = case.wavemaker.x if case.wavemaker is not None else case.domain.x_min
-    depth = min(_depth_at(case, x) for x in [x0, *xs])
-    k = wavenumber(2 * np.pi / period, depth, case.numerics.gravity)
+    x0 = setup.piston_x if setup.piston_x is not None else setup.x_min
+    depth = float(min(setup.depth(np.array([x0, *xs]))))
+    k = wavenumber(2 * np.pi / period, depth, setup.g)
     cg = group_velocity_ratio(k * depth) * 2 * np.pi / period / k
     return float(ramp + (max(xs) - x0) / cg)
 
@@ -97,13 +92,14 @@ def analyse_run(run_dir: str | Path, start: float | None = None, end: float | No
     """Analyse the run in run_dir over [start, end] (defaults: see the module docstring)."""
     run_dir = Path(run_dir)
     case = load_run_case(run_dir)
+    setup = load_run_setup(run_dir, case)
     with xr.open_dataset(run_dir / GAUGES) as ds:
         ds = ds.load()
     t = ds["time"].values
     if len(t) < 8:
         raise ValueError(f"{run_dir / GAUGES} holds {len(t)} samples; the run is too short to "
                          "analyse (run it longer or lower output.gauge_interval)")
-    start = default_start(case) if start is None else start
+    start = default_start(case, setup) if start is None else start
     end = float(t[-1]) if end is None else end
     if start >= end or start >= t[-1]:
         warnings.warn(f"analysis window starts at {start:.2f} s, after the record "
@@ -115,7 +111,7 @@ def analyse_run(run_dir: str | Path, start: float | None = None, end: float | No
               if ds[name].dims == ("time",) and np.isfinite(ds[name].values).any()}
     summary = {"run_dir": str(run_dir), "title": case.title, "solver": case.solver,
                "window": [float(grid[0]), float(grid[-1])], "sample_interval": dt}
-    runner = _Analysis(case, grid, series, summary)
+    runner = _Analysis(case, setup, grid, series, summary)
     spectra = runner.elevation()
     runner.reflection(reflection_gauges)
     runner.taylor()
@@ -131,8 +127,8 @@ def analyse_run(run_dir: str | Path, start: float | None = None, end: float | No
 class _Analysis:
     """The steps of :func:`analyse_run`, sharing the window's resampled series."""
 
-    def __init__(self, case: Case, t: np.ndarray, series: dict, summary: dict):
-        self.case, self.t, self.series, self.summary = case, t, series, summary
+    def __init__(self, case: Case, setup: Setup, t: np.ndarray, series: dict, summary: dict):
+        self.case, self.setup, self.t, self.series, self.summary = case, setup, t, series, summary
         self.tables: dict[str, xr.Dataset] = {}
         self.elevation_gauges = [g for g in case.gauges if g.kind == "elevation"
                                  and f"{g.name}_eta" in series]
@@ -178,7 +174,7 @@ class _Analysis:
             known = [g.name for g in self.elevation_gauges]
             raise ValueError(f"reflection gauges {names}: not all are elevation gauges of the "
                              f"run; choose from {known}")
-        depths = [_depth_at(self.case, g.x) for g in gauges]
+        depths = [float(self.setup.depth(g.x)) for g in gauges]
         if len(gauges) < 2 or (names is None and np.ptp(depths) > 1e-6):
             self.summary["reflection"] = None
             return
@@ -188,7 +184,7 @@ class _Analysis:
         x = np.array([gauges[i].x for i in order])
         tp = self.tp
         ds = reflection_analysis(eta, x, 1.0 / (self.t[1] - self.t[0]), float(np.mean(depths)),
-                                 method, fmin=0.5 / tp, fmax=3.0 / tp)
+                                 method, fmin=0.5 / tp, fmax=3.0 / tp, g=self.setup.g)
         self.summary["reflection"] = {"gauges": [gauges[i].name for i in order], **ds.attrs}
         self.tables["reflection"] = ds
 
@@ -196,16 +192,14 @@ class _Analysis:
         w = self.case.wavemaker
         if w is None or w.type != "regular":
             return
-        depth = _depth_at(self.case, w.x)
-        wave = StokesWave(w.height, w.period, depth, g=self.case.numerics.gravity)
+        wave = target_kinematics(self.case, self.setup)
         rows = {}
         for g in self.elevation_gauges:
-            # The piston velocity ~ cos(w t) puts eta = H/2 cos(k (x - x_paddle) - w t) + ...
-            ts = taylor_statistics(self.series[f"{g.name}_eta"], wave.eta(g.x - w.x, self.t))
+            ts = taylor_statistics(self.series[f"{g.name}_eta"], wave.eta(g.x, self.t))
             rows[g.name] = ts.__dict__
         for g in self.case.gauges:
             if g.kind == "velocity" and f"{g.name}_u" in self.series:
-                u, v = wave.velocity(g.x - w.x, g.z - self.case.domain.still_water_level, self.t)
+                u, v = wave.velocity(g.x, g.z - self.setup.still_water_level, self.t)
                 rows[f"{g.name}_u"] = taylor_statistics(self.series[f"{g.name}_u"], u).__dict__
                 rows[f"{g.name}_w"] = taylor_statistics(self.series[f"{g.name}_w"], v).__dict__
         self.summary["taylor_vs_stokes2"] = rows
@@ -233,7 +227,7 @@ class _Analysis:
         rows = {}
         for g in (g for g in self.case.gauges if g.kind == "overtopping"):
             v = self.series[f"{g.name}_volume"]
-            dp2 = (self.case.numerics.dp or 0.0) ** 2
+            dp2 = self.setup.particle_volume or 0.0
             period, _, _ = wave_period(self.case)
             starts, volumes = overtopping_volumes(self.t, v, min_volume=2 * dp2,
                                                   gap=0.25 * (period or 1.0))
@@ -288,9 +282,10 @@ class _Analysis:
         if toe is None:
             return None
         structure, toe_gauge, hm0, tm_10 = toe
-        rc = structure.top() - self.case.domain.still_water_level
-        est = eurotop_dike(hm0, tm_10, rc, structure.slope) if isinstance(structure, Dike) \
-            else eurotop_vertical_wall(hm0, rc)
+        rc = structure.top() - self.setup.still_water_level
+        g = self.setup.g
+        est = eurotop_dike(hm0, tm_10, rc, structure.slope, g=g) \
+            if isinstance(structure, Dike) else eurotop_vertical_wall(hm0, rc, g)
         q, low, high = est.in_litres()
         return {"structure": structure.name, "toe_gauge": toe_gauge, "hm0": hm0,
                 "tm_10": tm_10, "rc": rc, "formula": est.formula, "q_l_per_s_per_m": q,
@@ -303,5 +298,5 @@ class _Analysis:
         structure, toe_gauge, hm0, tm_10 = toe
         return {"structure": structure.name, "toe_gauge": toe_gauge, "hm0": hm0,
                 "tm_10": tm_10, "formula": "EurOtop (2018) eqs. 5.1-5.2, smooth slope",
-                "ru2_m": eurotop_runup(hm0, tm_10, structure.slope),
+                "ru2_m": eurotop_runup(hm0, tm_10, structure.slope, g=self.setup.g),
                 "note": self._regular_note()}

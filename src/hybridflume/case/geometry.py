@@ -12,7 +12,9 @@ wholly inside the water: the fluid mass is rho0 times the water area to lattice 
   water region only the largest connected body of water is filled, so a polder behind a dike
   stays dry (give `water_region` to fill anything else).
 - Initial density is hydrostatic from the local water column (Tait EOS inverted), for fluid and
-  boundary particles alike, so a still tank starts in equilibrium.
+  boundary particles alike, so a still tank starts in equilibrium: the lattice gives each
+  particle its column height, and `case.setup.resolve` the density once c0 is known.
+The bed, piston face, h and layer count come from the geometric set-up (`case.setup`).
 """
 
 from __future__ import annotations
@@ -23,6 +25,7 @@ import numpy as np
 from scipy import ndimage
 
 from .schema import Case, Dike, PolygonStructure, VerticalWall
+from .setup import Setup
 
 FLUID, BOUNDARY = 0, 1
 
@@ -33,7 +36,7 @@ class ParticleSet:
 
     x: np.ndarray
     z: np.ndarray
-    rho: np.ndarray
+    column: np.ndarray  # height of the water column above the particle [m], for its density
     type: np.ndarray
     body: np.ndarray  # 0 fixed, k > 0 moving body k: the moving structures, then the piston
     tag: np.ndarray   # 0 tank, k > 0 structure k (1-based), then the piston, for force sums
@@ -41,6 +44,7 @@ class ParticleSet:
     body_structures: list[int] = field(default_factory=list)  # structures that move, in order
     box: tuple[float, float, float, float] = (0.0, 1.0, 0.0, 1.0)  # xmin, xmax, zmin, zmax
     depth_max: float = 1.0  # highest water column, for c0
+    rho: np.ndarray | None = None  # hydrostatic density, set by case.setup.resolve
 
     @property
     def n_fluid(self) -> int:
@@ -74,13 +78,6 @@ def structure_polygon(s, bed_z) -> np.ndarray:
     raise TypeError(f"unknown structure {type(s).__name__}")
 
 
-def piston_face(case: Case) -> float:
-    """The piston face at rest: wavemaker.x moved to the nearest midpoint between lattice
-    columns, so that it lies dp/2 from the first fluid column like every other wall."""
-    x_min, dp = case.domain.x_min, case.numerics.dp
-    return x_min + round((case.wavemaker.x - x_min) / dp) * dp
-
-
 def piston_polygon(x_face: float, thickness: float, z_bed: float, z_top: float) -> np.ndarray:
     """A piston plate of the kernel's thickness behind its face, from the bed to the tank top;
     its lowest row sits a lattice spacing above the bed particles and slides over them."""
@@ -102,38 +99,18 @@ def points_in_polygon(x: np.ndarray, z: np.ndarray, poly: np.ndarray) -> np.ndar
     return inside
 
 
-def hydrostatic_density(depth: np.ndarray, case: Case, c0: float) -> np.ndarray:
-    """Density under a water column of the given depth: Tait EOS inverted, p = rho0 g depth."""
-    n = case.numerics
-    B = c0 * c0 * n.rho0 / 7.0
-    return n.rho0 * (1.0 + n.rho0 * n.gravity * np.maximum(depth, 0.0) / B) ** (1.0 / 7.0)
-
-
-def speed_of_sound(case: Case, depth_max: float) -> float:
-    """c0 = coefsound sqrt(g d_max) (DualSPHysics, from the highest water column)."""
-    return case.numerics.coefsound * float(np.sqrt(case.numerics.gravity * depth_max))
-
-
-def boundary_layers(case: Case) -> int:
-    """Rows of boundary particles that fill the kernel support 2h."""
-    return int(np.ceil(2.0 * case.numerics.h / case.numerics.dp - 1e-9))
-
-
-def build_particles(case: Case) -> ParticleSet:
-    """Fluid and boundary particles of a case on the staggered lattice."""
-    d, dp = case.domain, case.numerics.dp
-    bx = np.array([p[0] for p in d.bathymetry])
-    bz = np.array([p[1] for p in d.bathymetry])
-
-    def bed_z(x):
-        return np.interp(x, bx, bz)
-
-    nlay = boundary_layers(case)
-    z_top = d.z_top if d.z_top is not None else default_z_top(case)
+def build_particles(case: Case, setup: Setup) -> ParticleSet:
+    """Fluid and boundary particles of a case on the staggered lattice (densities: see
+    `case.setup.resolve`)."""
+    d, dp = case.domain, setup.dp
+    bed_z = setup.bed
+    bz = np.asarray(setup.bed_z)
+    nlay = setup.boundary_layers
+    z_top = setup.z_top
     polys = [structure_polygon(s, bed_z) for s in case.structures]
     moving = [s.motion is not None for s in case.structures]
     if case.wavemaker is not None:
-        x_face = piston_face(case)
+        x_face = setup.piston_x
         polys.append(piston_polygon(x_face, nlay * dp, float(bed_z(x_face)), z_top))
         moving.append(True)
     margin = (nlay + 1) * dp
@@ -189,8 +166,7 @@ def build_particles(case: Case) -> ParticleSet:
     bottom = np.where(has_water, np.min(np.where(water, Z, np.inf), axis=1) - 0.5 * dp, np.nan)
     depth_max = float(np.nanmax(surface - bottom)) if has_water.any() else 1.0
     surface = _spread_to_neighbours(surface, nlay + 1)
-    c0 = speed_of_sound(case, depth_max)
-    rho_grid = hydrostatic_density(np.nan_to_num(surface[:, None] - Z, nan=0.0), case, c0)
+    column = np.maximum(np.nan_to_num(surface[:, None] - Z, nan=0.0), 0.0)
 
     keep = water | boundary
     kinds = np.where(water, FLUID, BOUNDARY)[keep].astype(np.uint8)
@@ -201,16 +177,10 @@ def build_particles(case: Case) -> ParticleSet:
     box = (float(xs[0] - dp), float(xs[-1] + dp), float(zs[0] - dp), float(z_top))
     return ParticleSet(
         x=X[keep].astype(np.float64), z=Z[keep].astype(np.float64),
-        rho=rho_grid[keep].astype(np.float32), type=kinds, body=body, tag=tags,
+        column=column[keep], type=kinds, body=body, tag=tags,
         tag_names=["tank"] + [s.name for s in case.structures]
         + (["wavemaker"] if case.wavemaker is not None else []),
         body_structures=body_structures, box=box, depth_max=depth_max)
-
-
-def default_z_top(case: Case) -> float:
-    """Tank top when the case gives none: the highest solid or water plus one water depth."""
-    tops = [case.domain.still_water_level] + [s.top() for s in case.structures]
-    return max(tops) + case.max_depth()
 
 
 def _spread_to_neighbours(values: np.ndarray, reach: int) -> np.ndarray:
@@ -229,7 +199,7 @@ def _spread_to_neighbours(values: np.ndarray, reach: int) -> np.ndarray:
     return out
 
 
-def wave_model_grid(case: Case) -> tuple[np.ndarray, np.ndarray]:
+def wave_model_grid(case: Case, setup: Setup) -> tuple[np.ndarray, np.ndarray]:
     """Cell centres and still-water depths of the wave model over the tank.
 
     The bed is the bathymetry raised to the top of any structure standing on it (the same
@@ -239,21 +209,19 @@ def wave_model_grid(case: Case) -> tuple[np.ndarray, np.ndarray]:
     d, dx = case.domain, case.wave_model.dx
     n = int(round((d.x_max - d.x_min) / dx))
     x = d.x_min + (np.arange(n) + 0.5) * dx
-    depth = d.still_water_level - solid_surface(case, x)
+    depth = d.still_water_level - solid_surface(case, setup, x)
     if depth[0] <= 0:
         raise ValueError(f"wave model: the bed at x_min = {d.x_min} is at or above the still "
                          "water level; the generating boundary needs water: move x_min seaward")
     return x, depth
 
 
-def solid_surface(case: Case, x: np.ndarray) -> np.ndarray:
-    """The surface the water meets from above at each x: the bathymetry raised to the top of
-    any structure standing on it (the piston aside)."""
-    bx = np.array([p[0] for p in case.domain.bathymetry])
-    bz = np.array([p[1] for p in case.domain.bathymetry])
-    surface = np.interp(x, bx, bz)
+def solid_surface(case: Case, setup: Setup, x: np.ndarray) -> np.ndarray:
+    """The surface the water meets from above at each x: the bed raised to the top of any
+    structure standing on it (the piston aside)."""
+    surface = setup.bed(x)
     for s in case.structures:
-        poly = structure_polygon(s, lambda xx: np.interp(xx, bx, bz))
+        poly = structure_polygon(s, setup.bed)
         surface = np.maximum(surface, polygon_top(poly, x))
     return surface
 

@@ -55,7 +55,9 @@ class Numerics(_Strict):
     viscotype: Literal["artificial", "laminar"] = "artificial"
     visco: float = Field(0.01, ge=0, description="artificial viscosity alpha, or nu [m^2/s]")
     viscoboundfactor: float = Field(
-        1.0, ge=0, description="multiplies the viscosity between fluid and boundary particles")
+        0.0, ge=0, description="multiplies the viscosity between fluid and boundary particles; "
+        "0 (no artificial viscosity at walls and bed) keeps Wave #1's height within 3.4 % at "
+        "H/dp 3.75 where 1 loses 9 % (validation/viscoboundfactor); DualSPHysics' default is 1")
     densitydt: Literal["fourtakas", "molteni", "none"] = "fourtakas"
     densitydt_value: float = Field(0.1, ge=0, le=1.0, description="density diffusion delta")
     pressure_gradient: Literal["kgc", "standard"] = Field(
@@ -65,17 +67,16 @@ class Numerics(_Strict):
     integrator: Literal["symplectic", "verlet"] = "symplectic"
     verlet_steps: int = Field(40, ge=1, description="Verlet: Euler step every N steps")
     rho0: float = Field(1000.0, gt=0, description="reference density [kg/m^3]")
+    gamma: float = Field(7.0, gt=1.0, le=10.0, description="Tait EOS exponent (DualSPHysics "
+                         "Gamma); B = c0^2 rho0 / gamma")
     gravity: float = Field(9.81, gt=0, description="gravitational acceleration [m/s^2]")
+    threads: int | None = Field(None, ge=1, description="OpenMP threads of the run; default "
+                                "the cores this process may use (`run --threads` overrides)")
     tmax: float = Field(gt=0, description="simulated time [s]")
     dtmin: float | None = Field(
         None, gt=0, description="floor of dt [s]; default 1e-3 * cflnumber * h / c0")
     rhop_out_min: float = Field(700.0, gt=0, description="fluid below this density is removed")
     rhop_out_max: float = Field(1300.0, gt=0, description="fluid above this density is removed")
-
-    @property
-    def h(self) -> float:
-        """Smoothing length in 2D, h = coefh sqrt(2) dp (DualSPHysics)."""
-        return self.coefh * np.sqrt(2.0) * self.dp
 
 
 class Output(_Strict):
@@ -126,6 +127,11 @@ class Oscillation(_Strict):
     period: float = Field(gt=0, description="[s]")
     phase: float = Field(0.0, description="[rad]")
 
+    def displacement(self, t: float) -> tuple[float, float]:
+        """(dx, dz) from the initial position at time t [m]."""
+        s = float(np.sin(2 * np.pi * t / self.period + self.phase) - np.sin(self.phase))
+        return self.amplitude[0] * s, self.amplitude[1] * s
+
 
 class LinearMotion(_Strict):
     """Constant velocity between start and stop."""
@@ -134,6 +140,11 @@ class LinearMotion(_Strict):
     velocity: Point = Field(description="(vx, vz) [m/s]")
     start: float = Field(0.0, ge=0, description="[s]")
     stop: float = Field(float("inf"), description="[s]")
+
+    def displacement(self, t: float) -> tuple[float, float]:
+        """(dx, dz) from the initial position at time t [m]."""
+        active = float(np.clip(t, self.start, self.stop)) - self.start
+        return self.velocity[0] * active, self.velocity[1] * active
 
 
 Motion = Annotated[Oscillation | LinearMotion, Field(discriminator="type")]
@@ -279,6 +290,19 @@ class Damping(_Strict):
     z_max: float | None = Field(None, description="damp only below this z [m]")
 
 
+class KinematicsExport(_Strict):
+    """Layer kinematics written along a stretch of the flume, to drive an SPH zone."""
+
+    x: Point = Field(description="(x_start, x_end) of the cells written [m]")
+    interval: float = Field(gt=0, description="time between records [s]")
+
+    @model_validator(mode="after")
+    def _check(self) -> KinematicsExport:
+        problems = [] if self.x[0] < self.x[1] else [
+            f"wave_model.export.x = {list(self.x)}: give [x_start, x_end] with x_start < x_end"]
+        return _raise_if(problems, self)
+
+
 class WaveModelSettings(_Strict):
     """The multi-layer non-hydrostatic wave model (SWASH names where SWASH has one)."""
 
@@ -295,6 +319,9 @@ class WaveModelSettings(_Strict):
     profile_interval: float | None = Field(
         None, gt=0, description="time between profiles of eta and u along the flume [s]")
     incident: IncidentWaves | None = Field(None, description="waves entering at x_min")
+    export: KinematicsExport | None = Field(
+        None, description="write eta, layer u_k and interface w of the cells in x to "
+        "kinematics.nc every interval (coupling.records.LayeredRecord reads it)")
 
 
 class Case(_Strict):
@@ -324,6 +351,9 @@ class Case(_Strict):
                                 f"domain.z_top = {d.z_top:g}; raise z_top above the structure")
         if "tank" in names:
             problems.append("structures: 'tank' is reserved for the tank bed and walls; rename it")
+        if "wavemaker" in names and self.wavemaker is not None:
+            problems.append("structures: 'wavemaker' names the piston of [wavemaker] (its force "
+                            "and recorded motion); rename the structure")
         for g in self.gauges:
             if g.x is not None and not d.x_min < g.x < d.x_max:
                 problems.append(f"gauges '{g.name}'.x = {g.x}: outside the tank "
@@ -345,6 +375,11 @@ class Case(_Strict):
             if self.wave_model is None:
                 problems.append("solver = 'wave_model' needs a [wave_model] section "
                                 "(at least dx); add it or set solver = 'sph'")
+            elif self.wave_model.export is not None:
+                a, b = self.wave_model.export.x
+                if a < d.x_min or b > d.x_max:
+                    problems.append(f"wave_model.export.x = [{a:g}, {b:g}]: outside the flume "
+                                    f"{d.x_min:g}..{d.x_max:g}; export a stretch inside it")
             for g in self.gauges:
                 if g.kind in ("pressure", "force", "overtopping", "runup"):
                     problems.append(f"gauges '{g.name}' of kind {g.kind}: the wave model has "

@@ -19,12 +19,20 @@ from ..case.schema import Gauge
 
 @dataclass
 class GaugeVariable:
-    """One recorded series: `{gauge}_{quantity}`."""
+    """One recorded series: `{gauge}_{quantity}`, with attributes saying what it measures
+    (:func:`gauge_attrs` for a gauge of the case; a moving body's name)."""
 
     name: str
     units: str
     long_name: str
-    gauge: Gauge
+    attrs: dict
+
+
+def gauge_attrs(gauge: Gauge) -> dict:
+    """The attributes of a gauge's variables: its name and the placement it was given."""
+    return {"gauge": gauge.name, **{key: getattr(gauge, key) for key in
+                                    ("x", "x_end", "z", "structure")
+                                    if getattr(gauge, key) is not None}}
 
 
 class GaugeWriter:
@@ -41,11 +49,7 @@ class GaugeWriter:
             for v in variables:
                 var = self.ds.createVariable(v.name, "f8", ("time",), fill_value=np.nan)
                 var.units, var.long_name = v.units, v.long_name
-                var.gauge = v.gauge.name
-                for key in ("x", "x_end", "z", "structure"):
-                    value = getattr(v.gauge, key)
-                    if value is not None:
-                        setattr(var, key, value)
+                var.setncatts(v.attrs)
             self.ds.setncatts({k: str(val) for k, val in attrs.items()})
             self.ds.Conventions = "CF-1.8"
         self.names = [v.name for v in variables]
@@ -62,34 +66,66 @@ class GaugeWriter:
         self.ds.close()
 
 
-class ProfileWriter:
-    """Snapshots of fields along the flume, (time, x), appended and synced one by one."""
+class FieldWriter:
+    """Fields over the time (unlimited) and fixed dimensions, appended and synced record by
+    record: axes are (name, dim, values, units, long_name) of the fixed variables, fields are
+    {name: (dims after time, units, long_name)}. On resume it reopens the file and continues at
+    start_record."""
 
-    def __init__(self, path: str | Path, x: np.ndarray, fields: dict[str, tuple[str, str]],
-                 attrs: dict, start_record: int = 0):
+    def __init__(self, path: str | Path, dims: dict[str, int], axes: list[tuple],
+                 fields: dict[str, tuple[tuple[str, ...], str, str]], attrs: dict,
+                 start_record: int = 0):
         path = Path(path)
         self.record = start_record
         if path.exists() and start_record > 0:
             self.ds = netCDF4.Dataset(path, "a")
             return
-        self.ds = netCDF4.Dataset(path, "w", format="NETCDF3_64BIT_OFFSET")
-        self.ds.createDimension("time", None)
-        self.ds.createDimension("x", len(x))
-        t = self.ds.createVariable("time", "f8", ("time",))
-        t.units, t.long_name = "s", "simulated time"
-        xv = self.ds.createVariable("x", "f8", ("x",))
-        xv.units, xv[:] = "m", x
-        for name, (units, long_name) in fields.items():
-            var = self.ds.createVariable(name, "f8", ("time", "x"))
+        self.ds = ds = netCDF4.Dataset(path, "w", format="NETCDF3_64BIT_OFFSET")
+        ds.createDimension("time", None)
+        for dim, size in dims.items():
+            ds.createDimension(dim, size)
+        t = ds.createVariable("time", "f8", ("time",))
+        t.units, t.long_name, t.standard_name = "s", "simulated time", "time"
+        for name, dim, values, units, long_name in axes:
+            var = ds.createVariable(name, "f8", (dim,))
+            var[:], var.units, var.long_name = values, units, long_name
+        for name, (field_dims, units, long_name) in fields.items():
+            var = ds.createVariable(name, "f8", ("time", *field_dims))
             var.units, var.long_name = units, long_name
-        self.ds.setncatts({k: str(v) for k, v in attrs.items()})
+        ds.setncatts({k: str(v) for k, v in attrs.items()})
+        ds.Conventions = "CF-1.8"
 
     def append(self, time: float, values: dict[str, np.ndarray]) -> None:
         self.ds["time"][self.record] = time
         for name, v in values.items():
-            self.ds[name][self.record, :] = v
+            self.ds[name][self.record, ...] = v
         self.record += 1
         self.ds.sync()
 
     def close(self) -> None:
         self.ds.close()
+
+
+def profile_writer(path: str | Path, x: np.ndarray, fields: dict[str, tuple[str, str]],
+                   attrs: dict, start_record: int = 0) -> FieldWriter:
+    """Snapshots of fields {name: (units, long_name)} along the flume, (time, x)."""
+    return FieldWriter(path, {"x": len(x)}, [("x", "x", x, "m", "x along the flume")],
+                       {name: (("x",), *meta) for name, meta in fields.items()}, attrs,
+                       start_record)
+
+
+def kinematics_writer(path: str | Path, x: np.ndarray, depth: np.ndarray, layers: int,
+                      attrs: dict, start_record: int = 0) -> FieldWriter:
+    """The wave model's kinematics export: eta(time, point), u_k(time, point, layer) and
+    w(time, point, interface) at points x of still-water depth d, in the structure of
+    `io.swash` (layer 1 and interface 0 at the surface)."""
+    axes = [("x", "point", x, "m", "x of the cell centre"),
+            ("depth", "point", depth, "m", "still-water depth"),
+            ("layer", "layer", np.arange(1, layers + 1), "1", "layer (1 = surface)"),
+            ("interface", "interface", np.arange(layers + 1), "1",
+             "layer interface (0 = surface)")]
+    fields = {"eta": (("point",), "m", "free-surface elevation"),
+              "u_k": (("point", "layer"), "m s-1", "horizontal velocity of each layer"),
+              "w": (("point", "interface"), "m s-1", "vertical velocity at the interfaces")}
+    return FieldWriter(path, {"point": len(x), "layer": layers, "interface": layers + 1}, axes,
+                       fields, attrs, start_record)

@@ -5,8 +5,10 @@ from __future__ import annotations
 
 import json
 import logging
+import os
 import platform
 import shutil
+from dataclasses import asdict, dataclass, field
 from pathlib import Path
 
 import numpy as np
@@ -21,6 +23,7 @@ GAUGES = "gauges.nc"
 SNAPSHOTS = "snapshots"
 SERIES = "particles.pvd"
 SUMMARY = "run_summary.json"
+PADDLE_SERIES = "wavemaker_series.txt"
 
 
 def _toml_ready(value):
@@ -33,8 +36,12 @@ def _toml_ready(value):
 
 
 def resolved_case_text(case: Case) -> str:
-    """The case with every default filled in, as TOML."""
-    return tomli_w.dumps(_toml_ready(case.model_dump(exclude_none=True)))
+    """The case with every default filled in, as TOML; a paddle series file is named by its
+    copy in the run directory (see :func:`prepare_run_dir`)."""
+    data = _toml_ready(case.model_dump(exclude_none=True))
+    if case.wavemaker is not None and case.wavemaker.file is not None:
+        data["wavemaker"]["file"] = PADDLE_SERIES
+    return tomli_w.dumps(data)
 
 
 class RunDirExists(FileExistsError):
@@ -57,6 +64,14 @@ def prepare_run_dir(case: Case, run_dir: Path, overwrite: bool = False) -> Path:
         shutil.rmtree(run_dir / SNAPSHOTS, ignore_errors=True)
     run_dir.mkdir(parents=True, exist_ok=True)
     (run_dir / SNAPSHOTS).mkdir(exist_ok=True)
+    if case.wavemaker is not None and case.wavemaker.file is not None:
+        # The run directory must describe the run alone: the paddle's input travels with it.
+        try:
+            shutil.copyfile(case.wavemaker.file, run_dir / PADDLE_SERIES)
+        except OSError as err:
+            raise ValueError(f"wavemaker.file = {case.wavemaker.file!r}: cannot read it "
+                             f"({err}); give the path of a two-column file (t [s], e [m]), "
+                             "relative to the case file") from None
     (run_dir / RESOLVED_CASE).write_text(resolved_case_text(case))
     versions = {"hybridflume": __version__, "python": platform.python_version(),
                 "numpy": np.__version__, "platform": platform.platform()}
@@ -85,3 +100,52 @@ def open_log(run_dir: Path) -> logging.Logger:
     handler.setFormatter(logging.Formatter("%(asctime)s %(levelname)s %(message)s"))
     log.addHandler(handler)
     return log
+
+
+@dataclass
+class RunSummary:
+    """What any run reports when it stops: its steps, wall time and cost per unit of work (a
+    particle-step for SPH, a cell-layer-step for the wave model), plus the solver's own
+    figures in `details`. Written to run_summary.json."""
+
+    solver: str
+    steps: int
+    wall_seconds: float
+    work_units: int          # particles, or cells x layers
+    unit: str                # "particle-step" or "cell-layer-step"
+    ns_per_unit_step: float
+    details: dict = field(default_factory=dict)
+
+    def write(self, run_dir: Path) -> None:
+        (run_dir / SUMMARY).write_text(json.dumps(asdict(self), indent=2) + "\n")
+
+    def line(self) -> str:
+        """One line for the terminal."""
+        extra = "".join(f", {k} {v}" for k, v in self.details.items() if k == "removed")
+        return (f"{self.steps:,} steps, {self.wall_seconds:.1f} s, "
+                f"{self.ns_per_unit_step:.0f} ns per {self.unit}{extra}")
+
+
+def available_cores() -> int:
+    """Cores this process may run on (its affinity mask, not the machine's count)."""
+    return len(os.sched_getaffinity(0))
+
+
+class SolverRun:
+    """What the runs of both solvers share: the run directory (a new one, or a killed run's
+    to resume), its log, the set-up file and the thread count.
+
+    Subclasses implement `run(progress=None, t_stop=None, max_steps=None) -> RunSummary` and
+    the property `time`.
+    """
+
+    def __init__(self, case: Case, run_dir: str | Path, resume: bool = False,
+                 overwrite: bool = False, threads: int | None = None):
+        from .. import _core
+
+        self.case, self.run_dir = case, Path(run_dir)
+        if not resume:
+            prepare_run_dir(case, self.run_dir, overwrite)
+        self.log = open_log(self.run_dir)
+        self.threads = threads or case.numerics.threads or available_cores()
+        _core.set_threads(self.threads)

@@ -8,7 +8,8 @@ Layouts (SWASH user manual, command TABLE):
   and its exception value, then one line per quantity per record.
 Several output points share one table: their rows follow each other at every output time.
 Times are TSEC (seconds), TIME (SWASH's HHMMSS.sss code) or, with neither, the TABLE command's
-OUTPUT start and interval.
+OUTPUT start and interval. A table compressed with gzip (`name.tbl.gz`) reads as the table its
+TABLE command names (`name.tbl`).
 
 The result uses the structure of hybridflume's own wave model output:
   dims time, point, layer (k = 1 at the surface .. K at the bed, as SWASH numbers them) and
@@ -19,6 +20,7 @@ The result uses the structure of hybridflume's own wave model output:
 
 from __future__ import annotations
 
+import gzip
 import re
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -66,11 +68,19 @@ class SwashCommands:
     tables: list[SwashTable] = field(default_factory=list)
 
     def table_for(self, filename: str) -> SwashTable:
+        name = Path(filename).name.removesuffix(".gz")
         for t in self.tables:
-            if Path(t.file).name == Path(filename).name:
+            if Path(t.file).name == name:
                 return t
         raise KeyError(f"no TABLE command writes {filename!r}; tables: "
                        f"{[t.file for t in self.tables]}")
+
+
+def _open_text(path: Path):
+    """A SWASH file for reading as text, gzip-compressed or not."""
+    if path.suffix == ".gz":
+        return gzip.open(path, "rt", errors="replace")
+    return open(path, errors="replace")
 
 
 def hhmmss_to_seconds(code) -> np.ndarray:
@@ -168,7 +178,7 @@ def read_table(path: str | Path, quantities: list[str] | None = None, layers: in
     several points share the table and neither XP nor a time column tells them apart.
     """
     path = Path(path)
-    with open(path, errors="replace") as f:
+    with _open_text(path) as f:
         first = f.readline()
     if first.startswith("SWASH"):
         records, cols = _read_stab(path)
@@ -192,7 +202,7 @@ def read_table(path: str | Path, quantities: list[str] | None = None, layers: in
 def _read_numbers(path: Path):
     names, rows = None, []
     header = []
-    with open(path, errors="replace") as f:
+    with _open_text(path) as f:
         for line in f:
             if line.startswith("%"):
                 header.append(line[1:].strip())
@@ -223,7 +233,7 @@ def _head_names(header: list[str]) -> list[str]:
 
 
 def _read_stab(path: Path):
-    with open(path, errors="replace") as f:
+    with _open_text(path) as f:
         lines = f.read().splitlines()
     try:
         i = next(n for n, line in enumerate(lines) if line.startswith("QUANT"))
@@ -348,11 +358,13 @@ def export_swash(case, out_dir: str | Path) -> Path:
     """
     from .. import __version__
     from ..case.geometry import wave_model_grid
+    from ..case.setup import geometric_setup
 
     s = case.wave_model
     if s is None:
         raise ValueError("export-swash needs a [wave_model] section (dx, layers, incident)")
-    x, depth = wave_model_grid(case)
+    setup = geometric_setup(case)
+    x, depth = wave_model_grid(case, setup)
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
     d = case.domain
@@ -360,10 +372,10 @@ def export_swash(case, out_dir: str | Path) -> Path:
     edges = d.x_min + np.arange(len(x) + 1) * s.dx
     bottom = d.still_water_level - np.interp(edges, x, d.still_water_level - depth)
     (out / "bottom.txt").write_text("".join(f"{v:.6f}\n" for v in bottom))
-    dt = s.cflnumber * s.dx / np.sqrt(case.numerics.gravity * depth.max())
+    dt = s.cflnumber * s.dx / np.sqrt(setup.g * depth.max())
     lines = [f"$ {case.title}: written by hybridflume {__version__} export-swash",
              "PROJECT 'hf' '001'",
-             f"SET level={d.still_water_level:g} grav={case.numerics.gravity:g}",
+             f"SET level={d.still_water_level:g} grav={setup.g:g}",
              "MODE DYNAMIC ONEDIMENSIONAL",
              f"CGRID REGULAR {d.x_min:g} 0.0 0.0 {len(x) * s.dx:g} 0.0 {len(x)} 0",
              f"VERTICAL {s.layers}",

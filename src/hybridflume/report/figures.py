@@ -12,30 +12,24 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import xarray as xr  # noqa: E402
 
-from ..case.geometry import piston_face, structure_polygon  # noqa: E402
+from ..case.geometry import structure_polygon  # noqa: E402
 from ..case.schema import Case  # noqa: E402
-from ..waves.bound import bound_long_wave  # noqa: E402
-from ..waves.dispersion import wavenumber  # noqa: E402
-from ..waves.paddle import ramp  # noqa: E402
+from ..case.setup import Setup  # noqa: E402
+from ..sph.damping import damping_zones  # noqa: E402
+from ..sph.motion import RECORDED  # noqa: E402
+from ..sph.wavemaker import target_kinematics  # noqa: E402
 from ..waves.spectra import Spectrum  # noqa: E402
-from ..waves.stokes import StokesWave  # noqa: E402
 
 WIDTH = 10.0
 
 
-def _bed(case: Case):
-    bx = np.array([p[0] for p in case.domain.bathymetry])
-    bz = np.array([p[1] for p in case.domain.bathymetry])
-    return bx, bz, lambda x: np.interp(x, bx, bz)
-
-
-def geometry_sketch(case: Case):
+def geometry_sketch(case: Case, setup: Setup):
     """The flume: bed, structures, piston, damping zones, still water level and gauges."""
     fig, ax = plt.subplots(figsize=(WIDTH, 3.0))
     d = case.domain
-    bx, bz, bed_z = _bed(case)
+    bed_z = setup.bed
     x = np.linspace(d.x_min, d.x_max, 400)
-    low = bz.min() - 0.1 * case.max_depth()
+    low = min(setup.bed_z) - 0.1 * case.max_depth()
     ax.fill_between(x, low, bed_z(x), color="0.55", label="bed")
     ax.fill_between(x, bed_z(x), d.still_water_level, where=bed_z(x) < d.still_water_level,
                     color="tab:blue", alpha=0.25, label="still water")
@@ -43,14 +37,12 @@ def geometry_sketch(case: Case):
         poly = structure_polygon(s, bed_z)
         ax.fill(poly[:, 0], np.maximum(poly[:, 1], low), color="0.35")
         ax.text(poly[:, 0].mean(), s.top(), s.name, ha="center", va="bottom", fontsize=8)
-    if case.wavemaker is not None:
-        xf = piston_face(case)
+    if setup.piston_x is not None:
+        xf = setup.piston_x
         ax.axvspan(xf - 0.02 * (d.x_max - d.x_min), xf, color="tab:red", alpha=0.7,
                    label="piston")
-    for zone in case.damping:
-        length = zone.length or 0.0
-        x1 = zone.x0 + (length if zone.direction == "+x" else -length)
-        ax.axvspan(min(zone.x0, x1), max(zone.x0, x1), color="tab:orange", alpha=0.2,
+    for x0, x1, *_ in (damping_zones(case, setup) if case.solver == "sph" else []):
+        ax.axvspan(min(x0, x1), max(x0, x1), color="tab:orange", alpha=0.2,
                    label="damping zone")
     for g in case.gauges:
         if g.x is not None:
@@ -64,37 +56,41 @@ def geometry_sketch(case: Case):
     return fig
 
 
-def paddle_signal(case: Case, paddle, t_end: float):
-    fig, ax = plt.subplots(figsize=(WIDTH, 2.5))
-    t = np.linspace(0.0, t_end, 4000)
-    ax.plot(t, paddle.displacement(t), color="tab:red")
-    ax.set(xlabel="t [s]", ylabel="e(t) [m]",
-           title=f"piston displacement ({case.wavemaker.type}, order {case.wavemaker.order})")
-    ax.grid(alpha=0.3)
+def moving_bodies(gauges: xr.Dataset) -> list[str]:
+    """Names of the bodies whose motion the run recorded (`sph.motion.BodyMover`)."""
+    return [str(gauges[v].attrs["body"]) for v in gauges.data_vars
+            if "body" in gauges[v].attrs and v.endswith(f"_{RECORDED[0][0]}")]
+
+
+def body_motion(gauges: xr.Dataset, names: list[str]):
+    """The recorded displacement and velocity of each moving body: what moved, not what was
+    prescribed (a body steered in the loop differs from any signal rebuilt afterwards)."""
+    fig, axes = plt.subplots(2, 1, figsize=(WIDTH, 4.0), sharex=True)
+    t = gauges["time"].values
+    for name in names:
+        axes[0].plot(t, gauges[f"{name}_dx"].values, lw=1, label=f"{name} dx")
+        axes[1].plot(t, gauges[f"{name}_u"].values, lw=1, label=f"{name} u")
+        if np.any(gauges[f"{name}_dz"].values != 0):
+            axes[0].plot(t, gauges[f"{name}_dz"].values, lw=1, label=f"{name} dz")
+            axes[1].plot(t, gauges[f"{name}_w"].values, lw=1, label=f"{name} w")
+    axes[0].set(ylabel="displacement [m]", title="recorded body motion")
+    axes[1].set(xlabel="t [s]", ylabel="velocity [m/s]")
+    for ax in axes:
+        ax.legend(fontsize=7, loc="upper left")
+        ax.grid(alpha=0.3)
     return fig
 
 
-def theory(case: Case, paddle):
-    """(eta(distance from the paddle, t), label) of the wavemaker's target wave, or None:
-    Stokes 2nd order for regular waves, the linear components (plus the bound long wave at
-    order 2) for irregular ones, both in the paddle's phase."""
-    w = case.wavemaker
-    if w is None or w.type not in ("regular", "irregular"):
+def theory(case: Case, setup: Setup):
+    """(eta(x, t), label) of the wavemaker's target wave (`sph.wavemaker.target_kinematics`),
+    or None."""
+    target = target_kinematics(case, setup)
+    if target is None:
         return None
-    depth = float(case.domain.still_water_level - _bed(case)[2](w.x))
-    g = case.numerics.gravity
-    if w.type == "regular":
-        return StokesWave(w.height, w.period, depth, g=g).eta, "Stokes 2nd order"
-    c = paddle.components
-    k = wavenumber(2 * np.pi * c.frequency, depth, g)
-
-    def eta(x, t):
-        t = np.asarray(t, dtype=float)
-        phase = 2 * np.pi * c.frequency * t[:, None] - k * x + c.phase
-        linear = ramp(t, w.ramp)[0] * (np.cos(phase) @ c.amplitude)
-        return linear + (bound_long_wave(c, depth, t, x, g) if w.order == 2 else 0.0)
-
-    return eta, "linear components" + (" + bound long wave" if w.order == 2 else "")
+    w = case.wavemaker
+    label = "Stokes 2nd order" if w.type == "regular" else \
+        "linear components" + (" + bound long wave" if w.order == 2 else "")
+    return target.eta, label
 
 
 def gauge_series(case: Case, gauges: xr.Dataset, window: tuple[float, float], target=None):
@@ -103,12 +99,11 @@ def gauge_series(case: Case, gauges: xr.Dataset, window: tuple[float, float], ta
     fig, axes = plt.subplots(len(names), 1, figsize=(WIDTH, 1.8 * len(names) + 0.6),
                              sharex=True, squeeze=False)
     t = gauges["time"].values
-    w = case.wavemaker
     for ax, g in zip(axes[:, 0], names, strict=True):
         ax.plot(t, gauges[f"{g.name}_eta"].values, lw=1, label="SPH" if case.solver == "sph"
                 else "wave model")
         if target is not None:
-            ax.plot(t, target[0](g.x - w.x, t), lw=0.8, ls="--", color="k", label=target[1])
+            ax.plot(t, target[0](g.x, t), lw=0.8, ls="--", color="k", label=target[1])
         ax.axvspan(*window, color="tab:green", alpha=0.07)
         ax.set_ylabel(f"{g.name} eta [m]")
         ax.grid(alpha=0.3)

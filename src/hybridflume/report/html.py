@@ -20,6 +20,7 @@ import matplotlib.pyplot as plt
 import xarray as xr
 
 from ..analysis.run_analysis import analyse_run
+from ..case.setup import load_run_setup
 from ..io.rundir import GAUGES, SERIES, load_run_case
 from ..io.vtk import read_vtp
 from . import figures
@@ -79,6 +80,7 @@ def write_report(run_dir: str | Path, out: str | Path | None = None) -> Path:
     """Write the report of the run in run_dir (default RUN_DIR/report.html); returns its path."""
     run_dir = Path(run_dir)
     case = load_run_case(run_dir)
+    setup = load_run_setup(run_dir, case)
     result = analyse_run(run_dir)
     s = result.summary
     with xr.open_dataset(run_dir / GAUGES) as ds:
@@ -89,18 +91,15 @@ def write_report(run_dir: str | Path, out: str | Path | None = None) -> Path:
              f"{case.solver}, simulated {t_end:.3f} s of {case.numerics.tmax:g} s; analysis "
              f"window {s['window'][0]:.2f} .. {s['window'][1]:.2f} s.</p>"]
 
-    parts.append("<h2>Case</h2>" + _case_table(case) + _img(figures.geometry_sketch(case),
-                                                               "geometry"))
-    paddle = None
-    if case.wavemaker is not None:
-        from ..sph.wavemaker import make_paddle
-
-        paddle = make_paddle(case)
-        parts.append("<h2>Paddle signal</h2>" + _img(
-            figures.paddle_signal(case, paddle, t_end), "paddle signal"))
+    parts.append("<h2>Case</h2>" + _case_table(case, setup)
+                 + _img(figures.geometry_sketch(case, setup), "geometry"))
+    bodies = figures.moving_bodies(gauges)
+    if bodies:
+        parts.append("<h2>Moving bodies</h2>" + _img(figures.body_motion(gauges, bodies),
+                                                     "body motion"))
     if s.get("elevation"):
         parts.append("<h2>Waves at the gauges</h2>" + _img(figures.gauge_series(
-            case, gauges, tuple(s["window"]), figures.theory(case, paddle)), "gauge series"))
+            case, gauges, tuple(s["window"]), figures.theory(case, setup)), "gauge series"))
         parts.append(_waves_table(s["elevation"]) + _img(figures.spectra(result.spectra, case),
                                                          "spectra"))
     if s.get("reflection"):
@@ -146,10 +145,12 @@ def write_report(run_dir: str | Path, out: str | Path | None = None) -> Path:
                            f"snapshot {t:.2f} s pressure")]
     if "run_cost" in s:
         c = s["run_cost"]
+        details = c.get("details", {})
         parts.append("<h2>Run cost</h2>" + _table(
-            [[c["particles"], c["fluid_particles"], c["steps"], c["wall_seconds"],
-              c["ns_per_particle_step"], json.dumps(c["removed"])]],
-            ["particles", "fluid", "steps", "wall [s]", "ns per particle-step", "removed"]))
+            [[c["solver"], c["work_units"], c["steps"], c["wall_seconds"],
+              c["ns_per_unit_step"], json.dumps(details)]],
+            ["solver", "particles or cell-layers", "steps", "wall [s]", "ns per unit-step",
+             "details"]))
     page = ("<!DOCTYPE html><html><head><meta charset=\"utf-8\"><title>"
             f"{html.escape(case.title)} - hybridflume report</title>{_STYLE}</head><body>"
             + "\n".join(parts) + _CHECK + "</body></html>\n")
@@ -158,11 +159,12 @@ def write_report(run_dir: str | Path, out: str | Path | None = None) -> Path:
     return out
 
 
-def _case_table(case) -> str:
+def _case_table(case, setup) -> str:
     n = case.numerics
-    rows = [["solver", case.solver], ["tmax [s]", n.tmax]]
-    if n.dp is not None:
-        rows += [["dp [m]", n.dp], ["h [m]", n.h], ["coefsound", n.coefsound],
+    rows = [["solver", case.solver], ["tmax [s]", n.tmax], ["g [m/s2]", setup.g]]
+    if setup.dp is not None:
+        rows += [["dp [m]", setup.dp], ["h [m]", setup.h], ["c0 [m/s]", setup.c0],
+                 ["coefsound", n.coefsound],
                  ["viscosity", f"{n.viscotype} {n.visco:g}"],
                  ["density diffusion", f"{n.densitydt} {n.densitydt_value:g}"]]
     if case.wavemaker is not None:

@@ -5,11 +5,11 @@ from __future__ import annotations
 import numpy as np
 
 from ..case.schema import Case
+from ..case.setup import Setup
 from ..waves.dispersion import wavelength
-from .wavemaker import paddle_depth
 
 
-def damping_zones(case: Case) -> list[tuple[float, float, float, float, float]]:
+def damping_zones(case: Case, setup: Setup) -> list[tuple[float, float, float, float, float]]:
     """(x0, x1, beta, z_min, z_max) of each [[damping]] zone, the length defaulting to one
     wavelength of the wavemaker's wave (seed appendix D section 3.2, after Lind et al. 2012)."""
     zones = []
@@ -17,7 +17,7 @@ def damping_zones(case: Case) -> list[tuple[float, float, float, float, float]]:
         length = z.length
         if length is None:
             w = case.wavemaker
-            length = wavelength(w.period or w.tp, paddle_depth(case), case.numerics.gravity)
+            length = wavelength(w.period or w.tp, setup.paddle_depth, setup.g)
         x1 = z.x0 + length if z.direction == "+x" else z.x0 - length
         zones.append((z.x0, x1, z.beta, -np.inf if z.z_min is None else z.z_min,
                       np.inf if z.z_max is None else z.z_max))

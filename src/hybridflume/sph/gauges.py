@@ -35,7 +35,8 @@ import numpy as np
 
 from ..case.geometry import ParticleSet, solid_surface
 from ..case.schema import Case
-from ..io.gauges_nc import GaugeVariable
+from ..case.setup import Setup
+from ..io.gauges_nc import GaugeVariable, gauge_attrs
 
 FRACTION_SURFACE = 0.5
 FRACTION_WET = 0.1
@@ -54,28 +55,26 @@ QUANTITIES = {  # gauge kind -> (quantity names, units, long names)
 class GaugeSet:
     """All gauges of a case, sampled together with one kernel-sum call."""
 
-    def __init__(self, case: Case, particles: ParticleSet):
+    def __init__(self, case: Case, setup: Setup, particles: ParticleSet):
         self.case = case
         self.gauges = case.gauges
-        self.still_level = case.domain.still_water_level
-        dp = case.numerics.dp
-        self._cell_area = dp * dp
-        bx = [p[0] for p in case.domain.bathymetry]
-        bz = [p[1] for p in case.domain.bathymetry]
+        self.still_level = setup.still_water_level
+        dp = setup.dp
+        self._cell_area = setup.particle_volume
         z_top = particles.box[3]
         xs, zs, self._slices = [], [], []
         self._runup_shape: dict[str, tuple[int, int]] = {}
         for g in self.gauges:
             start = sum(len(x) for x in xs)
             if g.kind == "elevation":
-                z = np.arange(np.interp(g.x, bx, bz), z_top + dp, 0.5 * dp)
+                z = np.arange(setup.bed(g.x), z_top + dp, 0.5 * dp)
                 xs.append(np.full(z.shape, g.x))
                 zs.append(z)
             elif g.kind in ("velocity", "pressure"):
                 xs.append(np.array([g.x]))
                 zs.append(np.array([g.z]))
             elif g.kind == "runup":
-                x, z = runup_stations(case, g.x, case.domain.x_max if g.x_end is None
+                x, z = runup_stations(case, setup, g.x, setup.x_max if g.x_end is None
                                       else g.x_end)
                 self._runup_shape[g.name] = x.shape
                 xs.append(x.ravel())
@@ -86,7 +85,7 @@ class GaugeSet:
         self._tag = {g.name: particles.tag_names.index(g.structure) for g in self.gauges
                      if g.kind == "force"}
         self.variables = [
-            GaugeVariable(f"{g.name}_{q}", u, ln, g)
+            GaugeVariable(f"{g.name}_{q}", u, ln, gauge_attrs(g))
             for g in self.gauges for q, u, ln in zip(*QUANTITIES[g.kind], strict=True)]
 
     def sample(self, engine) -> np.ndarray:
@@ -129,14 +128,15 @@ def surface_elevation(z: np.ndarray, fraction: np.ndarray) -> float:
     return float(z[i] + (z[i + 1] - z[i]) * (f0 - FRACTION_SURFACE) / (f0 - f1))
 
 
-def runup_stations(case: Case, x_start: float, x_end: float) -> tuple[np.ndarray, np.ndarray]:
+def runup_stations(case: Case, setup: Setup, x_start: float, x_end: float
+                   ) -> tuple[np.ndarray, np.ndarray]:
     """Points (x, z) of shape (stations, offsets): stations every dp/2 along the solid surface
     from x_start to x_end, each with points along the surface's normal from dp/2 to 2h - dp/2
     off it, on the water's side. The surface is traced every dp/8 in x, so a vertical step (a
     parapet) is one near-vertical segment up which the stations climb, in front of its face."""
-    dp, h = case.numerics.dp, case.numerics.h
+    dp, h = setup.dp, setup.h
     x = np.arange(x_start, x_end, dp / 8)
-    z = solid_surface(case, x)
+    z = solid_surface(case, setup, x)
     seg_x, seg_z = np.diff(x), np.diff(z)
     seg_len = np.hypot(seg_x, seg_z)
     along = np.concatenate([[0.0], np.cumsum(seg_len)])

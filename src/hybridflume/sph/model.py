@@ -1,8 +1,8 @@
 """One SPH simulation in memory: the case's particles in the compiled engine, and its motions.
 
 The physics (seed appendix D eqs. 1-4, DESIGN.md section 3) is in the C++ core (`cpp/sph/`); this
-module turns the case into the core's parameters:
-  h = coefh sqrt(2) dp,  c0 = coefsound sqrt(g d_max),  B = c0^2 rho0 / 7,  m = rho0 dp^2.
+module hands the core the resolved set-up's numbers (`case.setup`: h, c0, B, gamma, m, dtmin),
+the step's zone terms (damping zones) and the bodies' motions (`sph.motion`).
 """
 
 from __future__ import annotations
@@ -10,10 +10,11 @@ from __future__ import annotations
 import numpy as np
 
 from .. import _core
-from ..case.geometry import FLUID, ParticleSet, build_particles, speed_of_sound
+from ..case.geometry import FLUID, ParticleSet
 from ..case.schema import Case
+from ..case.setup import Setup, resolve
 from .damping import damping_zones
-from .motion import BodyMover
+from .motion import BodyMover, PrescribedMotion, paddle_motion
 from .wavemaker import check_piston_room, make_paddle, paddle_excursion
 
 _DDT = {"none": 0, "molteni": 1, "fourtakas": 2}
@@ -24,18 +25,18 @@ STATE_KEYS = ("x", "z", "vx", "vz", "rho", "vx_prev", "vz_prev", "rho_prev",
               "id", "type", "body", "tag", "bxx", "bxz", "bzz")
 
 
-def make_params(case: Case, ps: ParticleSet) -> _core.Params:
-    """Core parameters of a case (DualSPHysics definitions)."""
+def make_params(case: Case, setup: Setup, ps: ParticleSet) -> _core.Params:
+    """Core parameters of a case (DualSPHysics definitions, numbers from the set-up)."""
     n = case.numerics
     p = _core.Params()
-    p.h = n.h
-    p.kernel_alpha = 7.0 / (4.0 * np.pi * n.h**2)
-    p.mass_fluid = p.mass_bound = n.rho0 * n.dp**2
-    p.rho0 = n.rho0
-    p.c0 = speed_of_sound(case, ps.depth_max)
-    p.gamma = 7.0
-    p.B = p.c0**2 * n.rho0 / 7.0
-    p.gx, p.gz = 0.0, -n.gravity
+    p.h = setup.h
+    p.kernel_alpha = setup.kernel_alpha
+    p.mass_fluid = p.mass_bound = setup.particle_mass
+    p.rho0 = setup.rho0
+    p.c0 = setup.c0
+    p.gamma = setup.gamma
+    p.B = setup.B
+    p.gx, p.gz = 0.0, -setup.g
     p.viscosity = _VISCO[n.viscotype]
     p.visco = n.visco
     p.visco_bound_factor = n.viscoboundfactor
@@ -45,7 +46,7 @@ def make_params(case: Case, ps: ParticleSet) -> _core.Params:
     p.integrator = _INTEGRATOR[n.integrator]
     p.verlet_steps = n.verlet_steps
     p.cfl = n.cflnumber
-    p.dtmin = n.dtmin if n.dtmin is not None else 1e-3 * n.cflnumber * n.h / p.c0
+    p.dtmin = setup.dtmin
     p.xmin, p.xmax, p.zmin, p.zmax = ps.box
     p.rho_min, p.rho_max = n.rhop_out_min, n.rhop_out_max
     return p
@@ -61,28 +62,33 @@ class SPHModel:
     >>> model.fluid()["z"].max()        # doctest: +SKIP
     """
 
-    def __init__(self, case: Case, particles: ParticleSet | None = None):
+    def __init__(self, case: Case, setup: Setup | None = None,
+                 particles: ParticleSet | None = None):
         self.case = case
-        self.particles = ps = particles if particles is not None else build_particles(case)
-        self.params = make_params(case, ps)
-        n = len(ps.x)
-        arrays = {"x": ps.x, "z": ps.z, "vx": np.zeros(n, np.float32),
-                  "vz": np.zeros(n, np.float32), "rho": ps.rho,
-                  "id": np.arange(n, dtype=np.int32), "type": ps.type, "body": ps.body,
-                  "tag": ps.tag}
-        self.motions = [case.structures[i].motion for i in ps.body_structures]
+        if setup is None or particles is None:
+            setup, particles = resolve(case)
+        self.setup, self.particles = setup, particles
+        self.params = make_params(case, setup, particles)
+        n = len(particles.x)
+        arrays = {"x": particles.x, "z": particles.z, "vx": np.zeros(n, np.float32),
+                  "vz": np.zeros(n, np.float32), "rho": particles.rho,
+                  "id": np.arange(n, dtype=np.int32), "type": particles.type,
+                  "body": particles.body, "tag": particles.tag}
+        moving = [case.structures[i] for i in particles.body_structures]
+        motions = [PrescribedMotion(s.name, s.motion.displacement) for s in moving]
         self.paddle = None
         if case.wavemaker is not None:
-            self.paddle = make_paddle(case)
-            check_piston_room(case, paddle_excursion(case, self.paddle))
-            self.motions.append(self.paddle)
-        self.mover = BodyMover(self.motions)
-        self.damping = damping_zones(case)
+            self.paddle = make_paddle(case, setup)
+            check_piston_room(case, setup, paddle_excursion(case, self.paddle))
+            motions.append(paddle_motion(self.paddle))
+        self.mover = BodyMover(motions)
+        self.damping = damping_zones(case, setup)
         self.engine = self._make_engine(arrays)
 
     def _make_engine(self, arrays: dict) -> _core.Engine:
-        engine = _core.Engine(self.params, arrays, nbodies=len(self.motions) + 1,
+        engine = _core.Engine(self.params, arrays, nbodies=len(self.mover.motions) + 1,
                               ntags=len(self.particles.tag_names))
+        # The step's zone terms, in order.
         for zone in self.damping:
             engine.add_damping(*zone)
         return engine
@@ -93,9 +99,10 @@ class SPHModel:
 
     def step(self) -> float:
         """One time step; returns dt."""
-        if self.motions:
-            self.mover.apply(self.engine)
-        return self.engine.step()
+        self.mover.apply(self.engine)
+        dt = self.engine.step()
+        self.mover.stepped(dt)
+        return dt
 
     def advance_to(self, t_end: float, max_steps: int | None = None) -> int:
         """Step until the time reaches t_end (or max_steps); returns the steps taken."""
@@ -126,7 +133,8 @@ class SPHModel:
         a = self.engine.arrays()
         state = {k: a[k] for k in STATE_KEYS}
         state.update(time=self.engine.time, nstep=self.engine.nstep, dt_next=self.engine.dt_next,
-                     dt_clamped=self.engine.dt_clamped, **self.engine.removed())
+                     dt_clamped=self.engine.dt_clamped, **self.engine.removed(),
+                     **self.mover.state())
         return state
 
     def restore(self, state: dict) -> None:
@@ -144,6 +152,7 @@ class SPHModel:
         self.engine.nstep = int(state["nstep"])
         self.engine.dt_next = float(state["dt_next"])
         self.engine.dt_clamped = int(state["dt_clamped"])
+        self.mover.restore(state)
         # Counts from before the checkpoint, plus any particle the new engine dropped at once.
         now = self.engine.removed()
         self.engine.set_removed(*(int(state[k]) + now[k] for k in

@@ -8,19 +8,18 @@ the same result as an uninterrupted one.
 
 from __future__ import annotations
 
-import json
 import time
 from collections.abc import Callable
-from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 
 from ..case.geometry import FLUID
 from ..case.schema import Case
+from ..case.setup import write_setup
 from ..io.checkpoint import load_checkpoint, save_checkpoint
 from ..io.gauges_nc import GaugeWriter
-from ..io.rundir import GAUGES, RESOLVED_CASE, SERIES, SNAPSHOTS, SUMMARY, open_log, prepare_run_dir
+from ..io.rundir import GAUGES, RESOLVED_CASE, SERIES, SNAPSHOTS, RunSummary, SolverRun
 from ..io.vtk import write_pvd, write_vtp
 from .gauges import GaugeSet
 from .model import SPHModel
@@ -28,28 +27,15 @@ from .model import SPHModel
 Progress = Callable[[float, float, int, float], None]  # (time, tmax, steps, steps per second)
 
 
-@dataclass
-class RunSummary:
-    particles: int
-    fluid_particles: int
-    steps: int
-    wall_seconds: float
-    ns_per_particle_step: float
-    removed: dict
-
-
-class SPHRun:
+class SPHRun(SolverRun):
     """One SPH run writing into a run directory."""
 
     def __init__(self, case: Case, run_dir: str | Path, resume: bool = False,
-                 overwrite: bool = False):
-        self.case = case
-        self.run_dir = Path(run_dir)
-        if not resume:
-            prepare_run_dir(case, self.run_dir, overwrite)
-        self.log = open_log(self.run_dir)
+                 overwrite: bool = False, threads: int | None = None):
+        super().__init__(case, run_dir, resume, overwrite, threads)
         self.model = SPHModel(case)
-        self.gauges = GaugeSet(case, self.model.particles)
+        write_setup(self.run_dir, self.model.setup)
+        self.gauges = GaugeSet(case, self.model.setup, self.model.particles)
         self.snapshot_times: list[float] = []
         self.wall_before = 0.0
         self.steps_before = 0
@@ -65,21 +51,28 @@ class SPHRun:
         else:
             self._log_start()
 
-    def _log_start(self) -> None:
-        ps, p = self.model.particles, self.model.params
-        self.log.info("case '%s': %d fluid + %d boundary particles, dp = %g m, h = %.5g m, "
-                      "c0 = %.4g m/s, first dt = %.3e s", self.case.title, ps.n_fluid,
-                      ps.n_boundary, self.case.numerics.dp, p.h, p.c0, self.model.engine.dt_next)
+    @property
+    def time(self) -> float:
+        return self.model.time
 
-    def run(self, progress: Progress | None = None, max_steps: int | None = None) -> RunSummary:
-        """Step to tmax (or max_steps more steps: call again to go on); returns the run's cost
-        summary. The gauge file is open only while this steps."""
+    def _log_start(self) -> None:
+        ps, s = self.model.particles, self.model.setup
+        self.log.info("case '%s': %d fluid + %d boundary particles, dp = %g m, h = %.5g m, "
+                      "c0 = %.4g m/s, first dt = %.3e s, %d threads", self.case.title,
+                      ps.n_fluid, ps.n_boundary, s.dp, s.h, s.c0, self.model.engine.dt_next,
+                      self.threads)
+
+    def run(self, progress: Progress | None = None, t_stop: float | None = None,
+            max_steps: int | None = None) -> RunSummary:
+        """Step to tmax (or t_stop, or max_steps more steps: call again to go on); returns the
+        run's cost summary. The gauge file is open only while this steps."""
         out = self.case.output
-        tmax = self.case.numerics.tmax
+        tmax = self.case.numerics.tmax if t_stop is None else min(t_stop, self.case.numerics.tmax)
         engine = self.model.engine
         attrs = {"title": self.case.title, "source": "hybridflume SPH",
                  "case": str(self.run_dir / RESOLVED_CASE)}
-        self.writer = GaugeWriter(self.run_dir / GAUGES, self.gauges.variables, attrs,
+        self.writer = GaugeWriter(self.run_dir / GAUGES,
+                                  self.gauges.variables + self.model.mover.variables, attrs,
                                   self.gauge_record)
         if self.writer.record == 0:
             self._sample()
@@ -102,7 +95,7 @@ class SPHRun:
                 progress(t, tmax, engine.nstep, steps / max(now - t_wall, 1e-9))
                 last_report = now
         wall = time.perf_counter() - t_wall
-        if self.model.time >= tmax:
+        if self.model.time >= self.case.numerics.tmax:
             if self.snapshot_times[-1] < self.model.time:
                 self._snapshot()
             self._checkpoint(wall)
@@ -113,7 +106,8 @@ class SPHRun:
         return summary
 
     def _sample(self) -> None:
-        self.writer.append(self.model.time, self.gauges.sample(self.model.engine))
+        self.writer.append(self.model.time, np.concatenate(
+            [self.gauges.sample(self.model.engine), self.model.mover.record()]))
 
     def _snapshot(self) -> None:
         a = self.model.engine.arrays()
@@ -144,10 +138,10 @@ class SPHRun:
         # Over the whole run, like steps and wall_seconds: a resumed run that only re-reads a
         # finished one (no steps) must not report the cost of its start-up.
         ns = total_wall / max(e.nstep, 1) / max(e.size, 1) * 1e9
-        summary = RunSummary(particles=e.size, fluid_particles=int(np.sum(types == FLUID)),
-                             steps=int(e.nstep), wall_seconds=total_wall,
-                             ns_per_particle_step=ns, removed=e.removed())
-        (self.run_dir / SUMMARY).write_text(json.dumps(summary.__dict__, indent=2) + "\n")
+        summary = RunSummary("sph", int(e.nstep), total_wall, int(e.size), "particle-step", ns,
+                             {"fluid_particles": int(np.sum(types == FLUID)),
+                              "removed": e.removed(), "threads": self.threads})
+        summary.write(self.run_dir)
         self.log.info("finished at t = %.5f s after %d steps, %.1f s wall, %.0f ns per "
                       "particle-step; removed %s", e.time, e.nstep, total_wall, ns, e.removed())
         return summary

@@ -1,7 +1,8 @@
 """The case's piston wavemaker: its paddle signal e(t) from `hybridflume.waves`, and the wave
 figures `check` prints (L, kd, Ursell number, stroke, warnings).
 
-The depth for the generation theory is the still-water depth at the piston face. Solitary
+The depth for the generation theory is the still-water depth at the piston face (the resolved
+set-up's paddle_depth). Solitary
 paddle paths (an ODE, `waves.solitary`) are tabulated once and followed by a cubic spline, so a
 step costs the same for every paddle type.
 """
@@ -12,9 +13,10 @@ from pathlib import Path
 
 import numpy as np
 
-from ..case.geometry import boundary_layers, piston_face
 from ..case.schema import Case
+from ..case.setup import Setup
 from ..waves.dispersion import wavelength
+from ..waves.kinematics import HarmonicKinematics, irregular_kinematics, stokes_kinematics
 from ..waves.paddle import (
     IrregularPaddle,
     RegularPaddle,
@@ -23,30 +25,28 @@ from ..waves.paddle import (
     ursell_number,
 )
 from ..waves.solitary import SolitaryPaddle
-from ..waves.spectra import Spectrum, discretise
+from ..waves.spectra import Components, Spectrum, discretise
 from .height_loss import expected_height_loss
 
 SOLITARY_SAMPLES = 4001
 
 
-def paddle_depth(case: Case) -> float:
-    """Still-water depth at the piston face [m]."""
-    d, w = case.domain, case.wavemaker
-    bed = np.interp(w.x, [p[0] for p in d.bathymetry], [p[1] for p in d.bathymetry])
-    return float(d.still_water_level - bed)
+def wavemaker_components(case: Case) -> Components:
+    """The discretised spectrum of an irregular [wavemaker] (its seed's phases)."""
+    w = case.wavemaker
+    return discretise(Spectrum(w.hm0, w.tp, gamma=w.gamma), w.components, w.discretisation,
+                      w.seed)
 
 
-def make_paddle(case: Case):
+def make_paddle(case: Case, setup: Setup):
     """The paddle of the case's [wavemaker]: an object with displacement(t) [m]."""
-    w, g = case.wavemaker, case.numerics.gravity
-    depth = paddle_depth(case)
+    w, g = case.wavemaker, setup.g
+    depth = setup.paddle_depth
     if w.type == "regular":
         return RegularPaddle(w.height, w.period, depth, w.order, ramp_time=w.ramp, g=g)
     if w.type == "irregular":
-        spectrum = Spectrum(w.hm0, w.tp, gamma=w.gamma)
-        components = discretise(spectrum, w.components, w.discretisation, w.seed)
         # Difference frequencies below 1/tmax cannot be a wave within the run (subharmonic_stroke).
-        return IrregularPaddle(components, depth, w.ramp, w.order, g,
+        return IrregularPaddle(wavemaker_components(case), depth, w.ramp, w.order, g,
                                min_difference_frequency=1.0 / case.numerics.tmax)
     if w.type == "solitary":
         paddle = SolitaryPaddle(w.height, depth, g)
@@ -59,17 +59,32 @@ def make_paddle(case: Case):
                          "of a two-column file (t [s], e [m]), relative to the case file") from None
 
 
+def target_kinematics(case: Case, setup: Setup) -> HarmonicKinematics | None:
+    """The wave the wavemaker is to make, from its face at rest, on the paddle's depth: Stokes
+    2nd order for a regular wave (the piston velocity ~ cos(w t) puts its crest at the face at
+    t = 0), the linear components plus, at order 2, their bound long wave for an irregular sea;
+    None for solitary and series paddles (no target in theory form)."""
+    w = case.wavemaker
+    if w is None or w.type not in ("regular", "irregular"):
+        return None
+    if w.type == "regular":
+        return stokes_kinematics(w.height, w.period, setup.paddle_depth, x0=setup.piston_x,
+                                 ramp_time=w.ramp, g=setup.g)
+    return irregular_kinematics(wavemaker_components(case), setup.paddle_depth, w.order,
+                                x0=setup.piston_x, ramp_time=w.ramp, g=setup.g)
+
+
 def paddle_excursion(case: Case, paddle) -> tuple[float, float]:
     """(lowest, highest) paddle displacement over the run [m], from 20001 samples."""
     e = paddle.displacement(np.linspace(0.0, case.numerics.tmax, 20001))
     return float(e.min()), float(e.max())
 
 
-def check_piston_room(case: Case, excursion: tuple[float, float]) -> None:
+def check_piston_room(case: Case, setup: Setup, excursion: tuple[float, float]) -> None:
     """The piston's backward stroke (excursion from :func:`paddle_excursion`) must not reach the
     tank's end wall behind it."""
     e_min = excursion[0]
-    back = piston_face(case) - boundary_layers(case) * case.numerics.dp + e_min
+    back = setup.piston_x - setup.boundary_layers * setup.dp + e_min
     if back < case.domain.x_min:
         raise ValueError(
             f"wavemaker.x = {case.wavemaker.x}: the piston moves back to x = {back:.4f} m, behind "
@@ -77,19 +92,19 @@ def check_piston_room(case: Case, excursion: tuple[float, float]) -> None:
             f"{case.wavemaker.x + case.domain.x_min - back + case.numerics.dp:.3f}")
 
 
-def wave_summary(case: Case, excursion: tuple[float, float]
+def wave_summary(case: Case, setup: Setup, excursion: tuple[float, float]
                  ) -> tuple[list[tuple[str, str]], list[str]]:
     """Rows for `check` (the wave, the stroke range) and the theory's warnings."""
-    w, depth = case.wavemaker, paddle_depth(case)
+    w, depth = case.wavemaker, setup.paddle_depth
     rows, found = [("wavemaker", f"{w.type} at x = {w.x:g} m, depth {depth:.4g} m")], []
     height, period = (w.height, w.period) if w.type == "regular" else (w.hm0, w.tp)
     if w.type in ("regular", "irregular"):
-        length = wavelength(period, depth, case.numerics.gravity)
+        length = wavelength(period, depth, setup.g)
         kd = 2 * np.pi / length * depth
         rows.append(("wave", f"H = {height:g} m, T = {period:g} s, L = {length:.3f} m, "
                      f"kd = {kd:.3f}, Ursell H L^2/d^3 = {ursell_number(height, length, depth):.2f}"
                      f", H/dp = {height / case.numerics.dp:.1f}"))
-        found = check_regular_wave(height, period, depth, w.order, case.numerics.gravity)
+        found = check_regular_wave(height, period, depth, w.order, setup.g)
         rows += expected_height_loss(case, length)
     rows.append(("paddle stroke", f"{excursion[0]:+.4f} .. {excursion[1]:+.4f} m about "
                  f"x = {w.x:g} m"))

@@ -18,17 +18,6 @@ import numpy as np
 from .dispersion import G, wavenumber
 
 
-def linear_layer_velocity(omega, depth: float, layers: int, g: float = G) -> np.ndarray:
-    """Linear-theory horizontal velocity per unit amplitude, averaged over each of K equal
-    still-water layers, [component, layer (bottom to top)]: the exact integral of
-    a w cosh(k(z + d)) / sinh(kd) over a layer, divided by its thickness d/K."""
-    omega = np.atleast_1d(np.asarray(omega, dtype=float))
-    k = wavenumber(omega, depth, g)
-    s = np.outer(k, np.linspace(0.0, depth, layers + 1))   # k (z + d) at the interfaces
-    return (omega / np.sinh(k * depth))[:, None] * np.diff(np.sinh(s), axis=1) / \
-        (k[:, None] * depth / layers)
-
-
 @dataclass(frozen=True)
 class StokesWave:
     """A second-order Stokes wave of height H [m], period T [s] on depth d [m]."""
@@ -77,17 +66,3 @@ class StokesWave:
             u = u + c2 * np.cosh(2 * s) * np.cos(2 * th)
             w = w + c2 * np.sinh(2 * s) * np.sin(2 * th)
         return u, w
-
-    def layer_velocity(self, t, layers: int, order: int = 2):
-        """Horizontal velocity averaged over each of K equal layers at x = 0, bottom to top
-        [nt, K]: the exact integrals of u over the still-water layers (for layered models)."""
-        t = np.atleast_1d(np.asarray(t, dtype=float))
-        H, k, om, d = self.height, self.k, self.omega, self.depth
-        s = k * np.linspace(0.0, d, layers + 1)       # k (z + d) at the layer interfaces
-        hk = d / layers
-        th = -om * t + self.phase
-        u = np.cos(th)[:, None] * (0.5 * H * linear_layer_velocity(om, d, layers, self.g)[0])
-        if order >= 2:
-            c2 = 3.0 / 16.0 * H**2 * om * k / np.sinh(k * d) ** 4
-            u = u + np.cos(2 * th)[:, None] * (c2 * np.diff(np.sinh(2 * s)) / (2 * k * hk))
-        return u

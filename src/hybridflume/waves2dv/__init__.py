@@ -3,7 +3,6 @@
 The numerics are in the C++ core (`cpp/waves2dv/`); see `model.NonHydrostaticFlume`.
 """
 
-from .incident import RegularIncident, SpectralIncident
 from .model import NonHydrostaticFlume
 
-__all__ = ["NonHydrostaticFlume", "RegularIncident", "SpectralIncident"]
+__all__ = ["NonHydrostaticFlume"]

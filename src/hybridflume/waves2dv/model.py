@@ -19,23 +19,32 @@ import numpy as np
 import xarray as xr
 
 from .. import _core
-from ..waves.dispersion import G
+from ..case.schema import Numerics, WaveModelSettings
 from ..waves.solitary import solitary_profile
+
+
+def _default(name: str, model=WaveModelSettings):
+    """The schema's default of a setting: the one place each default lives."""
+    return model.model_fields[name].default
 
 
 class NonHydrostaticFlume:
     """Example
     -------
     >>> flume = NonHydrostaticFlume(np.full(1400, 0.66), dx=0.025, layers=2,
-    ...                             incident=RegularIncident(0.15, 2.0, 0.66, 2, ramp_time=4),
+    ...                             incident=stokes_kinematics(0.15, 2.0, 0.66, ramp_time=4),
     ...                             sponge_width=13.6)                       # doctest: +SKIP
     >>> ds = flume.run(40.0, gauges=[6.0, 6.5, 7.1], interval=0.05)          # doctest: +SKIP
     """
 
-    def __init__(self, depth, dx: float, layers: int = 2, incident=None,
-                 sponge_width: float = 0.0, manning: float = 0.0, cfl: float = 0.5,
-                 nonhydrostatic: bool = True, g: float = G, min_depth: float = 1e-4,
-                 breaking: bool = True, alpha: float = 0.6, beta: float = 0.3):
+    def __init__(self, depth, dx: float, layers: int = _default("layers"), incident=None,
+                 sponge_width: float = _default("sponge_width"),
+                 manning: float = _default("manning"), cfl: float = _default("cflnumber"),
+                 nonhydrostatic: bool = _default("nonhydrostatic"),
+                 g: float = _default("gravity", Numerics), min_depth: float = 1e-4,
+                 breaking: bool = _default("breaking"),
+                 alpha: float = _default("breaking_alpha"),
+                 beta: float = _default("breaking_beta")):
         depth = np.asarray(depth, dtype=float)
         if depth[0] <= 0:
             raise ValueError("depth: the generating boundary (first cell) must be under water")
@@ -52,7 +61,7 @@ class NonHydrostaticFlume:
         # Upper bound of dt (still water); the core takes the CFL limit of the flow each step.
         self.dt_max = cfl * dx / np.sqrt(g * np.maximum(depth, 0).max())
         if incident is not None:
-            omega, phase, eta_amp, u_amp = incident.harmonics()
+            omega, phase, eta_amp, u_amp = incident.harmonics(layers)
             self.model.set_incident(omega, phase, eta_amp, np.ascontiguousarray(u_amp).ravel(),
                                     incident.ramp_time, float(np.sqrt(g / depth[0])))
         if sponge_width > 0:

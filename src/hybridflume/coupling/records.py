@@ -1,0 +1,141 @@
+"""Recorded layer kinematics as a `waves.kinematics.Kinematics`: a hybridflume wave-model export
+(`kinematics.nc`, written by `waves2dv.run` for `[wave_model] export`) or SWASH TABLE output
+(`io.swash`), so that either can drive an SPH zone.
+
+The record: at points x_i and times t_n, the surface eta, the layer velocities u_k of K sigma
+layers (each a fraction 1/K of the local column d + eta; k = 1 at the surface, as SWASH numbers
+them) and the vertical velocity w at the K + 1 layer interfaces (0 = surface). Between records
+every field is linear in x and in t. In the vertical, with sigma = (z + d) / (d + eta) from the
+bed (0) to the surface (1):
+  u: linear in sigma between the layer centres sigma_k = (k' + 1/2) / K (k' from the bed), held
+     at the outer centres' values beyond them (the layer means of SWASH's Keller-box layers);
+  w: linear in sigma between the interfaces sigma_m = m / K.
+Points above the surface or below the bed take the value at sigma = 1 or 0 (no extrapolation),
+so a zone whose particles stand above the recorded surface gets the surface's velocity.
+An interpolation bound for smooth waves is given by :func:`interpolation_bound`.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import xarray as xr
+
+from ..waves.kinematics import layer_average
+
+EXPORT_FILE = "kinematics.nc"
+
+
+class LayeredRecord:
+    """Kinematics from a record Dataset in the structure of `io.swash` (dims time, point,
+    layer, interface; eta, u_k, w; coordinate x) over still-water depths d(x_i).
+
+    Example
+    -------
+    >>> kin = LayeredRecord.from_export("runs/foreshore/kinematics.nc")    # doctest: +SKIP
+    >>> kin.velocity(x=20.0, z=-0.3, t=12.5)                               # doctest: +SKIP
+    """
+
+    def __init__(self, ds: xr.Dataset, depth):
+        ds = ds.transpose("time", "point", "layer", "interface")
+        order = np.argsort(ds["x"].values)
+        self.t = ds["time"].values.astype(float)
+        self.x = ds["x"].values.astype(float)[order]
+        if np.any(np.diff(self.x) <= 0) or np.any(np.diff(self.t) <= 0):
+            raise ValueError("a kinematics record needs distinct points and increasing times")
+        self.depth_x = np.broadcast_to(np.asarray(depth, dtype=float), self.x.shape)[order]
+        self.depth = float(np.mean(self.depth_x))
+        self._eta = ds["eta"].values[:, order]
+        # Stored bottom to top: layer index 0 and interface 0 at the bed.
+        self._u = ds["u_k"].values[:, order, ::-1]
+        self._w = ds["w"].values[:, order, ::-1]
+        self.layers = self._u.shape[-1]
+
+    @classmethod
+    def from_export(cls, path: str | Path) -> LayeredRecord:
+        """A hybridflume wave-model export (its depth is in the file)."""
+        with xr.open_dataset(path) as ds:
+            ds = ds.load()
+        return cls(ds, ds["depth"].values)
+
+    @classmethod
+    def from_swash(cls, command_file: str | Path, table_file: str | Path,
+                   depth) -> LayeredRecord:
+        """A SWASH TABLE file with WATL, VELK and VZ (STAB layout) and the still-water depth at
+        its points (SWASH's tables do not carry it: give the bottom of its INPUT)."""
+        from ..io.swash import read_swash_output
+
+        ds = read_swash_output(command_file, table_file)
+        missing = [v for v in ("eta", "u_k", "w") if v not in ds]
+        if missing:
+            raise ValueError(f"{table_file}: no {missing} in it; a SWASH table drives SPH "
+                             "with WATL, VELK and VZ (TABLE ... STAB ... WATL VELK VZ)")
+        return cls(ds, depth)
+
+    def _weights(self, x, t):
+        """Bilinear interpolation in (t, x): indices and weights of the four records."""
+        x = np.clip(np.asarray(x, dtype=float), self.x[0], self.x[-1])
+        t = np.clip(np.asarray(t, dtype=float), self.t[0], self.t[-1])
+        i = np.clip(np.searchsorted(self.x, x, side="right") - 1, 0, len(self.x) - 2)
+        n = np.clip(np.searchsorted(self.t, t, side="right") - 1, 0, len(self.t) - 2)
+        fx = (x - self.x[i]) / (self.x[i + 1] - self.x[i])
+        ft = (t - self.t[n]) / (self.t[n + 1] - self.t[n])
+        return n, i, ft, fx
+
+    def _field(self, values, n, i, ft, fx):
+        if values.ndim > 2:
+            ft, fx = ft[..., None], fx[..., None]
+        return ((1 - ft) * ((1 - fx) * values[n, i] + fx * values[n, i + 1])
+                + ft * ((1 - fx) * values[n + 1, i] + fx * values[n + 1, i + 1]))
+
+    def eta(self, x, t):
+        x, t = np.broadcast_arrays(np.asarray(x, dtype=float), np.asarray(t, dtype=float))
+        return self._field(self._eta, *self._weights(x, t))
+
+    def _sigma(self, x, z, t):
+        x, z, t = np.broadcast_arrays(*(np.asarray(a, dtype=float) for a in (x, z, t)))
+        idx = self._weights(x, t)
+        d = np.interp(x, self.x, self.depth_x)
+        eta = self._field(self._eta, *idx)
+        return np.clip((z + d) / np.maximum(d + eta, 1e-12), 0.0, 1.0), idx
+
+    def velocity(self, x, z, t):
+        sigma, idx = self._sigma(x, z, t)
+        u_layers = self._field(self._u, *idx)
+        w_faces = self._field(self._w, *idx)
+        K = self.layers
+        centres = (np.arange(K) + 0.5) / K
+        faces = np.arange(K + 1) / K
+        return _profile(sigma, centres, u_layers), _profile(sigma, faces, w_faces)
+
+    def layer_velocity(self, x, t, layers: int):
+        """The recorded layer means when K matches the record's, else the profile of
+        :meth:`velocity` averaged over K equal still-water layers."""
+        if layers == self.layers:
+            x, t = np.broadcast_arrays(np.asarray(x, dtype=float), np.asarray(t, dtype=float))
+            return self._field(self._u, *self._weights(x, t))
+        return layer_average(self, x, t, layers, self.depth)
+
+
+def _profile(sigma, nodes, values):
+    """values[..., j] at nodes[j], linear in sigma between nodes, constant beyond them."""
+    j = np.clip(np.searchsorted(nodes, sigma, side="right") - 1, 0, len(nodes) - 2)
+    f = np.clip((sigma - nodes[j]) / (nodes[j + 1] - nodes[j]), 0.0, 1.0)
+    lo = np.take_along_axis(values, j[..., None], axis=-1)[..., 0]
+    hi = np.take_along_axis(values, j[..., None] + 1, axis=-1)[..., 0]
+    return lo + f * (hi - lo)
+
+
+def interpolation_bound(k: float, omega: float, dx: float, dt: float, depth: float,
+                        layers: int) -> tuple[float, float]:
+    """Relative errors (of eta, of u) that the interpolation of a smooth wave of wavenumber k
+    and frequency w, recorded every dx and dt on K layers, stays within: linear interpolation
+    over a spacing h errs by at most h^2/8 |f''|, so (k dx)^2/8 + (w dt)^2/8 of the amplitude
+    for eta; the velocity adds the vertical: the mean of a layer of thickness d/K differs from
+    the value at its centre by (d/K)^2/24 |u_zz| and the linear profile between centres errs by
+    (d/K)^2/8 |u_zz|, with |u_zz| = k^2 |u| (second-order terms scale the same way, so the
+    bound is stated for the first harmonic and doubled k for the second: use the largest)."""
+    horizontal = (k * dx) ** 2 / 8 + (omega * dt) ** 2 / 8
+    vertical = (k * depth / layers) ** 2 * (1 / 8 + 1 / 24)
+    return horizontal, horizontal + vertical
