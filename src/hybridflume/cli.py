@@ -13,6 +13,7 @@ from rich.console import Console
 from rich.progress import BarColumn, Progress, TextColumn, TimeRemainingColumn
 from rich.table import Table
 
+from .case.budget import NS_PER_PARTICLE_STEP, budget_problems, estimate
 from .case.geometry import wave_model_grid
 from .case.schema import CaseError, load_case
 from .case.setup import geometric_setup, resolve
@@ -24,26 +25,30 @@ console = Console()
 err_console = Console(stderr=True)
 app.add_typer(analyse_app, name="analyse")
 
-# Cost per particle per step measured by benchmarks/sph_throughput.py on a 2-core machine,
-# used only for the run-time estimate of `check`.
-NS_PER_PARTICLE_STEP = 420.0
-# ... and by benchmarks/wave_model_throughput.py for the wave model.
-CELL_LAYER_STEPS_PER_SECOND = 1.1e7
 TEMPLATES = ("dike_flume", "dam_break", "wave_channel")
 
 
-def _load(case_path: Path):
+def _refuse(case_path: Path, lines: list[str], what: str = "invalid case"):
+    err_console.print(f"[bold red]{what} {case_path}:[/]")
+    for line in lines:
+        err_console.print(f"  - {line}", markup=False, highlight=False)
+    raise typer.Exit(2)
+
+
+def _load(case_path: Path, force: bool = False):
+    """The validated case, refused (exit 2, one line per problem) when invalid or beyond this
+    machine (case.budget: memory always, run time unless force)."""
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always")
         try:
             case = load_case(case_path)
         except CaseError as err:
-            err_console.print(f"[bold red]invalid case {case_path}:[/]")
-            for line in str(err).splitlines():
-                err_console.print(f"  - {line}", markup=False, highlight=False)
-            raise typer.Exit(2) from None
+            _refuse(case_path, str(err).splitlines())
     for w in caught:
         err_console.print(f"[yellow]warning:[/] {w.message}", highlight=False)
+    problems = budget_problems(case, force)
+    if problems:
+        _refuse(case_path, problems, "too large for this machine:")
     return case
 
 
@@ -75,13 +80,15 @@ def check(case_path: Annotated[Path, typer.Argument(metavar="CASE")]) -> None:
     dt = n.cflnumber * setup.h / setup.c0
     steps = n.tmax / dt
     seconds = steps * len(ps.x) * NS_PER_PARTICLE_STEP * 1e-9
+    memory = estimate(case).memory_bytes
     table = Table(title=f"{case_path}: {case.title}", show_header=False)
     rows = [("fluid particles", f"{ps.n_fluid:,}"), ("boundary particles", f"{ps.n_boundary:,}"),
             ("dp", f"{n.dp:g} m"), ("h", f"{setup.h:.5g} m"), ("c0", f"{setup.c0:.4g} m/s"),
             ("highest water column", f"{setup.d_max:.4g} m"),
             ("estimated dt", f"{dt:.3e} s (CFL limit h/c0)"),
             ("estimated steps", f"{steps:,.0f} to tmax = {n.tmax:g} s"),
-            ("estimated run time", f"{seconds / 60:.1f} min on 2 cores")]
+            ("estimated run time", f"{seconds / 60:.1f} min on 2 cores"),
+            ("estimated memory", f"{memory / 1e6:.0f} MB at the peak of the set-up")]
     if case.wavemaker is not None:
         rows += _wavemaker_rows(case, setup, case_path)
     for k, v in rows:
@@ -118,8 +125,8 @@ def _check_wave_model(case, case_path: Path) -> None:
         raise typer.Exit(2) from None
     s = case.wave_model
     dt = s.cflnumber * s.dx / np.sqrt(setup.g * depth.max())
-    steps = case.numerics.tmax / dt
-    seconds = steps * len(x) * s.layers / CELL_LAYER_STEPS_PER_SECOND
+    cost = estimate(case)
+    steps, seconds = cost.steps, cost.seconds
     table = Table(title=f"{case_path}: {case.title} (wave model)", show_header=False)
     rows = [("cells", f"{len(x):,} of {s.dx:g} m"), ("layers", str(s.layers)),
             ("depth", f"{depth.min():.3g} .. {depth.max():.3g} m"),
@@ -205,7 +212,10 @@ def run(case_path: Annotated[Path | None, typer.Argument(metavar="CASE")] = None
         threads: Annotated[int | None, typer.Option(
             min=1, help="OpenMP threads (default numerics.threads, else the cores this "
             "process may use)")] = None,
-        quiet: Annotated[bool, typer.Option(help="no progress bar")] = False) -> None:
+        quiet: Annotated[bool, typer.Option(help="no progress bar")] = False,
+        force: Annotated[bool, typer.Option(
+            help="run a case estimated to take days (never one beyond the memory)")]
+        = False) -> None:
     """Run a case (SPH or the wave model) into a run directory, or --resume a killed run."""
     from .io.rundir import RunDirExists, load_run_case
     from .runs import open_run
@@ -217,7 +227,7 @@ def run(case_path: Annotated[Path | None, typer.Argument(metavar="CASE")] = None
             err_console.print(f"cannot resume {resume}: {err}")
             raise typer.Exit(2) from None
     elif case_path is not None:
-        case = _load(case_path)
+        case = _load(case_path, force)
         run_dir = output if output is not None else Path("runs") / case_path.stem
         try:
             sim = open_run(case, run_dir, overwrite=overwrite, threads=threads)

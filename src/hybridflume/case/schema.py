@@ -42,7 +42,14 @@ def _raise_if(problems: list[str], model):
 
 
 class _Strict(BaseModel):
-    model_config = ConfigDict(extra="forbid", validate_assignment=True)
+    # No number of a case may be infinite or NaN (a tmax = inf would run for ever, a NaN bed
+    # has no lattice).
+    model_config = ConfigDict(extra="forbid", validate_assignment=True, allow_inf_nan=False)
+
+
+# Names become NetCDF variable names ({name}_eta), file names and HTML: letters, digits, '_'
+# and '-', starting with a letter.
+NAME_PATTERN = r"^[A-Za-z][A-Za-z0-9_-]{0,63}$"
 
 
 class Numerics(_Strict):
@@ -151,7 +158,7 @@ Motion = Annotated[Oscillation | LinearMotion, Field(discriminator="type")]
 
 
 class _Structure(_Strict):
-    name: str = Field(min_length=1)
+    name: str = Field(pattern=NAME_PATTERN)
     motion: Motion | None = None
 
 
@@ -200,7 +207,7 @@ Structure = Annotated[PolygonStructure | VerticalWall | Dike, Field(discriminato
 
 
 class Gauge(_Strict):
-    name: str = Field(min_length=1)
+    name: str = Field(pattern=NAME_PATTERN)
     kind: Literal["elevation", "velocity", "pressure", "force", "overtopping", "runup"]
     x: float | None = Field(None, description="[m]; elevation, velocity, pressure; overtopping: "
                             "the section, placed where what crosses it stays (the crest's "
@@ -233,7 +240,7 @@ class _WaveParameters(_Strict):
     hm0: float | None = Field(None, gt=0, description="spectrum: Hm0 [m]")
     tp: float | None = Field(None, gt=0, description="spectrum: peak period [s]")
     gamma: float = Field(3.3, ge=1.0, description="spectrum: JONSWAP peak enhancement (1: PM)")
-    components: int = Field(100, ge=2, description="spectrum: number of components N")
+    components: int = Field(100, ge=2, le=2000, description="spectrum: number of components N")
     discretisation: Literal["uniform", "uneven", "cosine_stretched", "energy_stretched"] = \
         "uneven"
     seed: int = Field(0, ge=0, description="spectrum: phase seed (PCG64)")
@@ -428,7 +435,7 @@ def polygon_problems(field: str, points: list[Point]) -> list[str]:
         for j in range(i + 2, n):
             if i == 0 and j == n - 1:
                 continue  # neighbouring edges through the closing vertex
-            if _segments_cross(pts[i], pts[(i + 1) % n], pts[j], pts[(j + 1) % n]):
+            if segments_cross(pts[i], pts[(i + 1) % n], pts[j], pts[(j + 1) % n]):
                 return [f"{field}: edges {i}-{i + 1} and {j}-{(j + 1) % n} cross (the polygon "
                         "intersects itself); list the corners in order around the outline"]
     x, z = pts[:, 0], pts[:, 1]
@@ -437,7 +444,7 @@ def polygon_problems(field: str, points: list[Point]) -> list[str]:
     return []
 
 
-def _segments_cross(p1, p2, p3, p4) -> bool:
+def segments_cross(p1, p2, p3, p4) -> bool:
     def orient(a, b, c):
         return np.sign((b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]))
 
@@ -447,6 +454,9 @@ def _segments_cross(p1, p2, p3, p4) -> bool:
 
 _FIXES = {
     "extra_forbidden": "remove it or correct its spelling; allowed here: {allowed}",
+    "finite_number": "give a finite number",
+    "string_pattern_mismatch": "use up to 64 letters, digits, '_' and '-', starting with a "
+                               "letter",
     "missing": "add it; it has no default",
     "greater_than": "use a value > {gt}",
     "greater_than_equal": "use a value >= {ge}",
@@ -493,6 +503,11 @@ def validate_case(data: dict) -> Case:
         case = Case.model_validate(data)
     except ValidationError as err:
         raise CaseError(format_errors(err)) from None
+    from .consistency import case_problems
+
+    problems = case_problems(case)
+    if problems:
+        raise CaseError("\n".join(problems))
     n = case.numerics
     if n.integrator == "verlet" and n.densitydt == "molteni":
         warnings.warn(
@@ -534,9 +549,14 @@ def load_case(path: str | Path) -> Case:
     """Read and validate a TOML case file."""
     path = Path(path)
     try:
-        data = tomllib.loads(path.read_text())
+        data = tomllib.loads(path.read_text(encoding="utf-8"))
     except FileNotFoundError:
         raise CaseError(f"case file {path} not found; `hybridflume init NAME` writes one") from None
+    except UnicodeDecodeError as err:
+        raise CaseError(f"{path}: not UTF-8 text (byte {err.start}: {err.reason}); save it "
+                        "as UTF-8 (TOML files are UTF-8)") from None
+    except IsADirectoryError:
+        raise CaseError(f"{path} is a folder; give the case file (.toml) in it") from None
     except tomllib.TOMLDecodeError as err:
         raise CaseError(f"{path}: not valid TOML ({err}); fix the syntax there") from None
     # A paddle series file is named relative to the case file; the run keeps its full path.

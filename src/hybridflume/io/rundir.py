@@ -54,6 +54,7 @@ def prepare_run_dir(case: Case, run_dir: Path, overwrite: bool = False) -> Path:
     A directory that holds results of an earlier run is refused unless overwrite is set; then
     its outputs are removed first, so no stale snapshot or series outlives its run.
     """
+    series = case.wavemaker.file if case.wavemaker is not None else None
     results = [run_dir / name for name in (GAUGES, SERIES, SUMMARY, "checkpoint.npz", LOG)]
     if any(p.exists() for p in results) and not overwrite:
         raise RunDirExists(f"{run_dir} holds results of an earlier run; give another -o, "
@@ -64,14 +65,9 @@ def prepare_run_dir(case: Case, run_dir: Path, overwrite: bool = False) -> Path:
         shutil.rmtree(run_dir / SNAPSHOTS, ignore_errors=True)
     run_dir.mkdir(parents=True, exist_ok=True)
     (run_dir / SNAPSHOTS).mkdir(exist_ok=True)
-    if case.wavemaker is not None and case.wavemaker.file is not None:
+    if series is not None:
         # The run directory must describe the run alone: the paddle's input travels with it.
-        try:
-            shutil.copyfile(case.wavemaker.file, run_dir / PADDLE_SERIES)
-        except OSError as err:
-            raise ValueError(f"wavemaker.file = {case.wavemaker.file!r}: cannot read it "
-                             f"({err}); give the path of a two-column file (t [s], e [m]), "
-                             "relative to the case file") from None
+        shutil.copyfile(series, run_dir / PADDLE_SERIES)
     (run_dir / RESOLVED_CASE).write_text(resolved_case_text(case))
     versions = {"hybridflume": __version__, "python": platform.python_version(),
                 "numpy": np.__version__, "platform": platform.platform()}
@@ -132,20 +128,27 @@ def available_cores() -> int:
 
 
 class SolverRun:
-    """What the runs of both solvers share: the run directory (a new one, or a killed run's
-    to resume), its log, the set-up file and the thread count.
+    """What the runs of both solvers share: the thread count, the run directory (a new one, or
+    a killed run's to resume), its log and the set-up file.
 
-    Subclasses implement `run(progress=None, t_stop=None, max_steps=None) -> RunSummary` and
-    the property `time`.
+    Subclasses build their model first and then call :meth:`open_directory`, so a case that
+    fails to build writes nothing; they implement `run(progress=None, t_stop=None,
+    max_steps=None) -> RunSummary` and the property `time`.
     """
 
-    def __init__(self, case: Case, run_dir: str | Path, resume: bool = False,
-                 overwrite: bool = False, threads: int | None = None):
+    def __init__(self, case: Case, run_dir: str | Path, threads: int | None = None):
         from .. import _core
 
         self.case, self.run_dir = case, Path(run_dir)
-        if not resume:
-            prepare_run_dir(case, self.run_dir, overwrite)
-        self.log = open_log(self.run_dir)
         self.threads = threads or case.numerics.threads or available_cores()
         _core.set_threads(self.threads)
+
+    def open_directory(self, resume: bool, overwrite: bool, setup) -> None:
+        """A new run directory (refusing one that holds results unless overwrite), or the
+        killed run's to resume; its log, and the set-up the run was made with."""
+        from ..case.setup import write_setup
+
+        if not resume:
+            prepare_run_dir(self.case, self.run_dir, overwrite)
+            write_setup(self.run_dir, setup)
+        self.log = open_log(self.run_dir)

@@ -16,7 +16,6 @@ import numpy as np
 
 from ..case.geometry import FLUID
 from ..case.schema import Case
-from ..case.setup import write_setup
 from ..io.checkpoint import load_checkpoint, save_checkpoint
 from ..io.gauges_nc import GaugeWriter
 from ..io.rundir import GAUGES, RESOLVED_CASE, SERIES, SNAPSHOTS, RunSummary, SolverRun
@@ -32,9 +31,9 @@ class SPHRun(SolverRun):
 
     def __init__(self, case: Case, run_dir: str | Path, resume: bool = False,
                  overwrite: bool = False, threads: int | None = None):
-        super().__init__(case, run_dir, resume, overwrite, threads)
+        super().__init__(case, run_dir, threads)
         self.model = SPHModel(case)
-        write_setup(self.run_dir, self.model.setup)
+        self.open_directory(resume, overwrite, self.model.setup)
         self.gauges = GaugeSet(case, self.model.setup, self.model.particles)
         self.snapshot_times: list[float] = []
         self.wall_before = 0.0

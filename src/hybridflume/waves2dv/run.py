@@ -19,7 +19,7 @@ import numpy as np
 
 from ..case.geometry import wave_model_grid
 from ..case.schema import Case
-from ..case.setup import geometric_setup, with_water_depth, write_setup
+from ..case.setup import geometric_setup, with_water_depth
 from ..coupling.records import EXPORT_FILE
 from ..io.checkpoint import load_checkpoint, save_checkpoint
 from ..io.gauges_nc import (
@@ -39,12 +39,11 @@ class WaveModelRun(SolverRun):
 
     def __init__(self, case: Case, run_dir: str | Path, resume: bool = False,
                  overwrite: bool = False, threads: int | None = None):
-        super().__init__(case, run_dir, resume, overwrite, threads)
+        super().__init__(case, run_dir, threads)
         s = case.wave_model
         setup = geometric_setup(case)
         x, depth = wave_model_grid(case, setup)
         self.setup = with_water_depth(setup, case, float(np.max(depth)))
-        write_setup(self.run_dir, self.setup)
         incident = incident_from_case(s.incident, self.setup, float(depth[0]),
                                       case.numerics.tmax) \
             if s.incident is not None else None
@@ -52,6 +51,7 @@ class WaveModelRun(SolverRun):
                                          s.manning, s.cflnumber, s.nonhydrostatic,
                                          self.setup.g, breaking=s.breaking,
                                          alpha=s.breaking_alpha, beta=s.breaking_beta)
+        self.open_directory(resume, overwrite, self.setup)
         self.x0 = case.domain.x_min
         self.gauges = [g for g in case.gauges if g.kind in ("elevation", "velocity")]
         self.variables = []
