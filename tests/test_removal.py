@@ -1,9 +1,10 @@
 """Particles that leave the domain or go bad are removed and counted; the run goes on."""
 
 import numpy as np
+import pytest
 
 from hybridflume.case.geometry import FLUID
-from hybridflume.case.schema import validate_case
+from hybridflume.case.schema import CaseWarning, validate_case
 from hybridflume.sph import SPHModel
 
 from conftest import tank_case
@@ -41,9 +42,11 @@ def test_splash_out_of_the_tank_is_removed_not_fatal():
 
 
 def test_dt_floor_is_applied_and_counted():
-    # A floor above the CFL limit: every pass hits it, the step length is the floor.
-    model = SPHModel(validate_case(tank_case(depth=0.2, length=0.4, dp=0.02, tmax=1.0,
-                                             dtmin=1e-3)))
+    # A floor above the CFL limit: every pass hits it, the step length is the floor (legal,
+    # with a warning; at or above h / c0 it would be refused).
+    with pytest.warns(CaseWarning, match="every step is taken at the floor"):
+        case = validate_case(tank_case(depth=0.2, length=0.4, dp=0.02, tmax=1.0, dtmin=1e-3))
+    model = SPHModel(case)
     model.advance_to(0.01)
     assert model.engine.dt_next == 1e-3
     assert model.engine.dt_clamped >= 2 * (model.engine.nstep - 1)

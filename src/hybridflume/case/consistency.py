@@ -11,16 +11,18 @@ raised with the schema's own (`schema.validate_case`), before anything is built 
 - waves the resolution can carry: a wavelength of at least 8 dp (SPH) or 8 dx (wave model),
   checked with the deep-water length g T^2 / (2 pi) (the shortest at any depth), so a period
   too short gets this line and no overflow of the dispersion relation;
-- dtmin below the time step of still water (cflnumber h / c0), else every step would be taken
-  at the floor.
+- dtmin below h / c0 (a Courant number of 1), with a warning above cflnumber h / c0 (every
+  step then at the floor).
 """
 
 from __future__ import annotations
 
+import warnings
+
 import numpy as np
 
 from .geometry import points_in_polygon, structure_polygon
-from .schema import Case, LinearMotion, Oscillation, segments_cross
+from .schema import Case, CaseWarning, LinearMotion, Oscillation, segments_cross
 
 MIN_CELLS = 8
 MIN_POINTS_PER_WAVELENGTH = 8
@@ -163,13 +165,21 @@ def _wave_problems(case: Case) -> list[str]:
 
 
 def _dtmin_problems(case: Case) -> list[str]:
+    """A floor at or above h / c0 (Courant number 1 in still water) forces steps no explicit
+    scheme is stable at: an error. One above cflnumber h / c0 makes every step the floor's
+    (legal, for a test of the floor; doubtful otherwise): a warning."""
     n = case.numerics
     if n.dtmin is None:
         return []
     h = n.coefh * np.sqrt(2.0) * n.dp
-    still = n.cflnumber * h / (n.coefsound * np.sqrt(n.gravity * case.max_depth()))
-    if n.dtmin >= still:
-        return [f"numerics.dtmin = {n.dtmin:g}: not below the time step of still water "
-                f"({still:.3g} s), so every step would be at the floor and unstable; leave "
-                f"dtmin out or set it below {0.1 * still:.2g}"]
+    courant_one = h / (n.coefsound * np.sqrt(n.gravity * case.max_depth()))
+    if n.dtmin >= courant_one:
+        return [f"numerics.dtmin = {n.dtmin:g}: at or above h / c0 = {courant_one:.3g} s, a "
+                "Courant number of 1, so every step would be unstable; leave dtmin out or set "
+                f"it below {0.1 * n.cflnumber * courant_one:.2g}"]
+    if n.dtmin >= n.cflnumber * courant_one:
+        warnings.warn(f"numerics.dtmin = {n.dtmin:g}: above the still-water step "
+                      f"{n.cflnumber * courant_one:.3g} s, so every step is taken at the floor;"
+                      " leave dtmin out unless that is what you test", CaseWarning,
+                      stacklevel=3)
     return []

@@ -47,9 +47,9 @@ class _Strict(BaseModel):
     model_config = ConfigDict(extra="forbid", validate_assignment=True, allow_inf_nan=False)
 
 
-# Names become NetCDF variable names ({name}_eta), file names and HTML: letters, digits, '_'
-# and '-', starting with a letter.
-NAME_PATTERN = r"^[A-Za-z][A-Za-z0-9_-]{0,63}$"
+# Names become NetCDF variable names ({name}_eta), file names and HTML: letters, digits, '_',
+# '-' and '.', starting with a letter.
+NAME_PATTERN = r"^[A-Za-z][A-Za-z0-9_.-]{0,63}$"
 
 
 class Numerics(_Strict):
@@ -63,8 +63,9 @@ class Numerics(_Strict):
     visco: float = Field(0.01, ge=0, description="artificial viscosity alpha, or nu [m^2/s]")
     viscoboundfactor: float = Field(
         0.0, ge=0, description="multiplies the viscosity between fluid and boundary particles; "
-        "0 (no artificial viscosity at walls and bed) keeps Wave #1's height within 3.4 % at "
-        "H/dp 3.75 where 1 loses 9 % (validation/viscoboundfactor); DualSPHysics' default is 1")
+        "0 (no artificial viscosity at walls and bed) keeps Wave #1's height within 4.2 % at "
+        "H/dp 3.75 where 1 loses up to 9.7 % (validation/viscoboundfactor); DualSPHysics' "
+        "default is 1")
     densitydt: Literal["fourtakas", "molteni", "none"] = "fourtakas"
     densitydt_value: float = Field(0.1, ge=0, le=1.0, description="density diffusion delta")
     pressure_gradient: Literal["kgc", "standard"] = Field(
@@ -455,8 +456,8 @@ def segments_cross(p1, p2, p3, p4) -> bool:
 _FIXES = {
     "extra_forbidden": "remove it or correct its spelling; allowed here: {allowed}",
     "finite_number": "give a finite number",
-    "string_pattern_mismatch": "use up to 64 letters, digits, '_' and '-', starting with a "
-                               "letter",
+    "string_pattern_mismatch": "use up to 64 letters, digits, '_', '-' and '.', starting "
+                               "with a letter",
     "missing": "add it; it has no default",
     "greater_than": "use a value > {gt}",
     "greater_than_equal": "use a value >= {ge}",
@@ -534,7 +535,7 @@ def validate_case(data: dict) -> Case:
             f"numerics.coefh = {n.coefh:g} with an overtopping gauge: the longer kernel runs up "
             "less at a given dp (the suite's small dike overtopped by 0, 12.8 and 18.0 l/m in "
             "6 s at dp 0.03, 0.02 and 0.015 m, against 9.0, 25.6 and 25.7 at coefh 1.2, "
-            "converged from dp 0.02; validation/wave1); for overtopping use coefh = 1.2",
+            "viscoboundfactor 1; validation/wave1); for overtopping use coefh = 1.2",
             CaseWarning, stacklevel=2)
     layers = case.max_depth() / case.numerics.dp
     if case.domain.water_region is None and layers < 10:

@@ -130,7 +130,7 @@ CASES = {
                           "zero area"),
     "wall_crest_above_top": (case(SPH, structures=[dict(WALL, crest=0.5)]), "raise z_top"),
     # settings that cannot resolve what they ask for
-    "dtmin_above_stable": (case(SPH, [(("numerics", "dtmin"), 1.0)]), "numerics.dtmin = 1"),
+    "dtmin_above_stable": (case(SPH, [(("numerics", "dtmin"), 1.0)]), "a Courant number of 1"),
     "period_too_short_sph": (case(SPH, wavemaker=dict(PISTON, period=0.01),
                                   domain=PISTON_DOMAIN), "wavemaker.period = 0.01"),
     "period_too_short_wave_model": (case(WAVE, [(("wave_model", "incident", "period"), 0.05)]),
