@@ -50,3 +50,53 @@ def test_check_and_run_refuse_bad_input_with_one_clear_line(path, tmp_path):
         assert "Traceback" not in output
         assert expected in output, f"{args[0]}: '{expected}' not in: {output}"
     assert not (tmp_path / "run").exists()
+
+
+@pytest.fixture(scope="module")
+def short_run(tmp_path_factory):
+    """A finished tiny dam-break run directory."""
+    import tomli_w
+
+    from conftest import dam_break_case
+
+    folder = tmp_path_factory.mktemp("short")
+    (folder / "db.toml").write_text(tomli_w.dumps(dam_break_case(n=10, tmax=0.02)))
+    assert runner.invoke(app, ["run", str(folder / "db.toml"), "-o", str(folder / "run"),
+                               "--quiet"]).exit_code == 0
+    return folder / "run"
+
+
+def _damaged(short_run, tmp_path, damage) -> Path:
+    import shutil
+
+    run_dir = tmp_path / "damaged"
+    shutil.copytree(short_run, run_dir)
+    damage(run_dir)
+    return run_dir
+
+
+@pytest.mark.parametrize(("damage", "commands", "expected"), [
+    (lambda d: (d / "checkpoint.npz").unlink(), ["run --resume"], "no checkpoint to resume"),
+    (lambda d: (d / "checkpoint.npz").write_text("not a checkpoint"), ["run --resume"],
+     "not a checkpoint hybridflume can read"),
+    (lambda d: (d / "case.resolved.toml").unlink(), ["run --resume", "analyse", "report"],
+     "is not a run directory"),
+    (lambda d: (d / "gauges.nc").unlink(), ["analyse", "report"], "gauges.nc"),
+], ids=["no checkpoint", "damaged checkpoint", "no case", "no gauges"])
+def test_a_damaged_run_directory_gets_a_clear_line(short_run, tmp_path, damage, commands,
+                                                   expected):
+    run_dir = _damaged(short_run, tmp_path, damage)
+    for command in commands:
+        result = _invoke([*command.split(), str(run_dir)])
+        output = " ".join(result.output.split())
+        assert result.exit_code == 2, f"{command}: exit {result.exit_code}\n{result.output}"
+        assert isinstance(result.exception, SystemExit), repr(result.exception)
+        assert expected in output, f"{command}: '{expected}' not in: {output}"
+
+
+def test_a_finished_run_is_never_overwritten_without_asking(short_run):
+    case = short_run.parent / "db.toml"
+    before = (short_run / "gauges.nc").read_bytes()
+    result = _invoke(["run", str(case), "-o", str(short_run)])
+    assert result.exit_code == 2 and "--overwrite" in " ".join(result.output.split())
+    assert (short_run / "gauges.nc").read_bytes() == before
