@@ -69,7 +69,7 @@ def _water_area(case: Case) -> float:
 
 def estimate(case: Case) -> Estimate:
     """Particles or cells, memory, steps and seconds of a case (module docstring)."""
-    from .setup import geometric_setup
+    from .setup import geometric_setup, sound_speed
 
     n, d = case.numerics, case.domain
     setup = geometric_setup(case)
@@ -86,7 +86,7 @@ def estimate(case: Case) -> Estimate:
     height = setup.z_top - min(setup.bed_z) + 2 * margin
     nodes = (length + 2 * margin) / dp * height / dp
     particles = _water_area(case) / dp**2 + 2 * (length + height) * setup.boundary_layers / dp
-    c0 = n.coefsound * np.sqrt(n.gravity * depth)
+    c0 = sound_speed(case, depth)
     steps = n.tmax / (n.cflnumber * setup.h / c0)
     return Estimate(particles, "particles",
                     nodes * BYTES_PER_LATTICE_NODE + particles * BYTES_PER_PARTICLE, steps,

@@ -36,7 +36,7 @@ def case_problems(case: Case) -> list[str]:
     problems = _bed_problems(case, setup) + _gauge_problems(case, setup)
     problems += _wave_problems(case)
     if case.solver == "sph":
-        problems += _solid_problems(case, setup) + _dtmin_problems(case)
+        problems += _solid_problems(case, setup) + _dtmin_problems(case, setup)
     elif case.wave_model is not None:
         problems += _grid_problems(case)
     return problems
@@ -164,15 +164,16 @@ def _wave_problems(case: Case) -> list[str]:
     return []
 
 
-def _dtmin_problems(case: Case) -> list[str]:
+def _dtmin_problems(case: Case, setup) -> list[str]:
     """A floor at or above h / c0 (Courant number 1 in still water) forces steps no explicit
     scheme is stable at: an error. One above cflnumber h / c0 makes every step the floor's
     (legal, for a test of the floor; doubtful otherwise): a warning."""
+    from .setup import sound_speed
+
     n = case.numerics
     if n.dtmin is None:
         return []
-    h = n.coefh * np.sqrt(2.0) * n.dp
-    courant_one = h / (n.coefsound * np.sqrt(n.gravity * case.max_depth()))
+    courant_one = setup.h / sound_speed(case, case.max_depth())
     if n.dtmin >= courant_one:
         return [f"numerics.dtmin = {n.dtmin:g}: at or above h / c0 = {courant_one:.3g} s, a "
                 "Courant number of 1, so every step would be unstable; leave dtmin out or set "

@@ -128,12 +128,17 @@ def geometric_setup(case: Case) -> Setup:
     return dataclasses.replace(setup, **fields)
 
 
+def sound_speed(case: Case, d_max: float) -> float:
+    """c0 = coefsound sqrt(g d_max) (seed appendix D section 2.1) [m/s]."""
+    return case.numerics.coefsound * float(np.sqrt(case.numerics.gravity * d_max))
+
+
 def with_water_depth(setup: Setup, case: Case, d_max: float) -> Setup:
     """The set-up completed with the highest water column d_max: c0, B and dtmin for SPH."""
     if setup.solver != "sph":
         return dataclasses.replace(setup, d_max=float(d_max))
     n = case.numerics
-    c0 = n.coefsound * float(np.sqrt(n.gravity * d_max))
+    c0 = sound_speed(case, d_max)
     return dataclasses.replace(
         setup, d_max=float(d_max), c0=c0, B=c0 * c0 * n.rho0 / n.gamma,
         dtmin=n.dtmin if n.dtmin is not None else 1e-3 * n.cflnumber * setup.h / c0)

@@ -117,7 +117,7 @@ class RunSummary:
 
     def line(self) -> str:
         """One line for the terminal."""
-        extra = "".join(f", {k} {v}" for k, v in self.details.items() if k == "removed")
+        extra = f", removed {self.details['removed']}" if "removed" in self.details else ""
         return (f"{self.steps:,} steps, {self.wall_seconds:.1f} s, "
                 f"{self.ns_per_unit_step:.0f} ns per {self.unit}{extra}")
 

@@ -62,12 +62,9 @@ class SPHModel:
     >>> model.fluid()["z"].max()        # doctest: +SKIP
     """
 
-    def __init__(self, case: Case, setup: Setup | None = None,
-                 particles: ParticleSet | None = None):
+    def __init__(self, case: Case):
         self.case = case
-        if setup is None or particles is None:
-            setup, particles = resolve(case)
-        self.setup, self.particles = setup, particles
+        self.setup, self.particles = setup, particles = resolve(case)
         self.params = make_params(case, setup, particles)
         n = len(particles.x)
         arrays = {"x": particles.x, "z": particles.z, "vx": np.zeros(n, np.float32),

@@ -19,7 +19,7 @@ import numpy as np
 
 from ..case.geometry import wave_model_grid
 from ..case.schema import Case
-from ..case.setup import geometric_setup, with_water_depth
+from ..case.setup import resolve_setup
 from ..coupling.records import EXPORT_FILE
 from ..io.checkpoint import load_checkpoint, save_checkpoint
 from ..io.gauges_nc import (
@@ -41,9 +41,8 @@ class WaveModelRun(SolverRun):
                  overwrite: bool = False, threads: int | None = None):
         super().__init__(case, run_dir, threads)
         s = case.wave_model
-        setup = geometric_setup(case)
-        x, depth = wave_model_grid(case, setup)
-        self.setup = with_water_depth(setup, case, float(np.max(depth)))
+        self.setup = resolve_setup(case)
+        x, depth = wave_model_grid(case, self.setup)
         incident = incident_from_case(s.incident, self.setup, float(depth[0]),
                                       case.numerics.tmax) \
             if s.incident is not None else None
