@@ -44,9 +44,10 @@ def test_without_reflection_the_paddle_follows_its_signal():
 
 
 def test_a_reflected_wave_moves_the_paddle_by_its_long_wave_velocity():
-    # A constant eta_R = eta_I - eta_SPH = 1 cm (eq. 12) makes U_R = eta_R sqrt(g/d)
-    # (eq. 13) and the paddle moves back at that rate on top of its signal (eq. 15).
-    # Against the same paddle without reflection: the difference is -U_R (t - dt/2), the
+    # The surface 1 cm below its target: a reflected trough coming in, whose water moves
+    # towards +x at 1 cm sqrt(g/d). U_R = (eta_I - eta_SPH) sqrt(g/d) (eqs. 12-13) is added to
+    # the paddle's velocity, so the paddle moves with that water and lets the trough through.
+    # Against the same paddle without reflection: the difference is U_R (t - dt/2), the
     # first step carrying half of it (U_C starts from rest).
     eta_r, dt = 0.01, 1e-3
     awas, paddle, clock = paddle_with(lambda x, t, target: target(x, t) - eta_r)
@@ -54,13 +55,58 @@ def test_a_reflected_wave_moves_the_paddle_by_its_long_wave_velocity():
     path, reference = drive(awas, clock, 1.0, dt), drive(clean, clock_clean, 1.0, dt)
     rate = eta_r * np.sqrt(G / DEPTH)
     offset = path[-1, 1] - reference[-1, 1]
-    assert offset == pytest.approx(-rate * (path[-1, 0] - dt / 2), rel=1e-9)
+    assert offset == pytest.approx(rate * (path[-1, 0] - dt / 2), rel=1e-9)
     assert awas.values[2] == pytest.approx(rate)
 
 
+class _StillPaddle:
+    def velocity(self, t):
+        return 0.0
+
+
+def channel_energy_left(absorbing: bool, sign: float = 1.0) -> float:
+    """A hump of linear long waves (d = 0.3 m, 5 mm high, 1 m wide) sent towards a paddle that
+    has nothing to generate (eta_I = 0), in a staggered-grid linear shallow-water channel whose
+    left face the paddle moves (its flux d U); the energy still in the channel after the hump
+    would have come back, against the energy sent. sign = -1: the paddle of the paper's printed
+    eq. 15 (U_I - U_R)."""
+    depth, dx, length = 0.3, 0.01, 12.0
+    c = np.sqrt(G * depth)
+    x = (np.arange(int(length / dx)) + 0.5) * dx
+    eta = 0.005 * np.exp(-((x - 6.0) / 0.5) ** 2)
+    u = np.zeros(len(x) + 1)
+    u[1:-1] = -np.sqrt(G / depth) * 0.5 * (eta[1:] + eta[:-1])  # running towards -x
+    probe = lambda engine, xg: float(np.interp(xg, x, eta))  # noqa: E731
+    awas = AbsorbingPaddle(_StillPaddle(), lambda xg, t: 0.0, probe, 0.0, depth, G, 0.05, 0.0,
+                           1.0, None, 1.0)
+    if sign < 0:
+        awas.celerity_factor *= -1.0
+
+    def energy():
+        return np.sum(G * eta**2 + depth * (0.5 * (u[1:] + u[:-1])) ** 2) * dx / 2
+
+    sent, dt, t = energy(), 0.5 * dx / c, 0.0
+    while t < 2 * 6.0 / c:
+        u[0] = awas.velocity(t, dt, None)[0] if absorbing else 0.0
+        u[1:-1] -= dt * G * np.diff(eta) / dx
+        eta -= dt * depth * np.diff(u) / dx
+        t += dt
+    return energy() / sent
+
+
+def test_the_loop_absorbs_a_long_wave_that_comes_back_to_the_paddle():
+    # Schaffer & Klopman (2000): in shallow water the paddle moving at sqrt(g/d) (2 eta_I -
+    # eta) absorbs what reaches it. A fixed paddle sends the whole hump back; the AWAS loop
+    # keeps under 1 % of its energy (what the gauge 5 cm out, read before the hump meets the
+    # face, misses); with the paper's printed sign the paddle pushes the hump back harder.
+    assert channel_energy_left(absorbing=False) == pytest.approx(1.0, abs=0.02)
+    assert channel_energy_left(absorbing=True) < 0.01
+    assert channel_energy_left(absorbing=True, sign=-1.0) > 1.0
+
+
 def test_drift_correction_bounds_the_paddle_that_a_biased_gauge_pushes_away():
-    # A gauge 2 mm high pushes the paddle back at 7.7 mm/s without end (0.39 m on average
-    # over the last 20 s of a minute, against a stroke of 0.28 m); with the drift
+    # A gauge 2 mm high pulls the paddle back at 7.7 mm/s without end (0.39 m behind its rest
+    # on average over the last 20 s of a minute, against a stroke of 0.28 m); with the drift
     # correction it stays within the stroke it started pulling back at (80 %) and the full one.
     biased = lambda x, t, target: target(x, t) + 0.002  # noqa: E731
     free, paddle, clock = paddle_with(biased)
@@ -72,7 +118,7 @@ def test_drift_correction_bounds_the_paddle_that_a_biased_gauge_pushes_away():
         keep = (path[:, 0] >= start) & (path[:, 0] < end)
         return np.mean(path[keep, 1])
 
-    assert window_mean(drifting, 40, 60) > 0.3
+    assert window_mean(drifting, 40, 60) < -0.3
     # Held: the mean position no longer grows (it settles where the pull-back, active beyond
     # 80 % of the excursion E, balances the push: here 1.07 E) and stays within 1.25 E.
     late, later = window_mean(bounded, 40, 50), window_mean(bounded, 50, 60)

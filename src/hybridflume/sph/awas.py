@@ -2,11 +2,18 @@
 Klopman 2000): the paddle in closed loop, as one `sph.motion.BodyMotion`.
 
 Every step from t to t + dt, with eta_SPH measured at the gauge in front of the moving face:
-  eta_R = eta_I - eta_SPH                      (eq. 12: the reflected wave to absorb)
+  eta_R = eta_I - eta_SPH                      (eq. 12)
   U_R   = eta_R sqrt(g / d)                    (eq. 13: linear long-wave velocity of it)
-  U_C(t + dt) = U_I(t) - U_R(t) + U_D(t)       (eq. 15, plus the drift correction U_D)
+  U_C(t + dt) = U_I(t) + U_R(t) + U_D(t)       (eq. 15 with the sign of the physics, plus the
+                                                drift correction U_D)
   e(t + dt)   = e(t) + (U_C(t + dt) + U_C(t)) dt / 2      (eq. 16)
-so the body moves with (U_C(t + dt) + U_C(t)) / 2 over the step. eta_I is the target wave at
+so the body moves with (U_C(t + dt) + U_C(t)) / 2 over the step. The sign: a wave running
+towards the paddle with surface eta_SPH - eta_I carries the water at -(eta_SPH - eta_I)
+sqrt(g/d), and a piston moving with it lets it through; that is Schaffer & Klopman's (2000)
+long-wave absorber U = sqrt(g/d) (2 eta_I - eta), and DualSPHysics adds U_R to the target
+velocity (JWaveAwasZsurf). The paper prints U_I - U_R in eq. 15 with eq. 12's eta_R, which
+feeds the measured excess back into the paddle: before any reflection had come back, Wave #1's
+surface at the gauge grew to 1.26 times its target in 4 s (dp 0.08 m). eta_I is the target wave at
 the gauge (`sph.wavemaker.target_kinematics`), U_I the theoretical paddle velocity, d the depth
 at the paddle. eta_SPH is measured every sample_interval and held in between (a kernel-sum
 column per step would cost a sort).
@@ -68,7 +75,7 @@ class AbsorbingPaddle:
         eta_i = float(self.target_eta(x_gauge, t))
         u_r = (eta_i - self.eta_sph) * self.celerity_factor
         u_d = self.drift_velocity()
-        u_next = float(self.paddle.velocity(t)) - u_r + u_d
+        u_next = float(self.paddle.velocity(t)) + u_r + u_d
         v = 0.5 * (u_next + self.u_c)
         self.e += v * dt
         self.u_c = u_next
