@@ -13,14 +13,14 @@ from hybridflume.waves.paddle import RegularPaddle
 G, DEPTH, H, T = 9.81, 0.66, 0.15, 2.0
 
 
-def paddle_with(measured, drift_limit=None, excursion=0.1, interval=0.0):
-    """A Wave #1 paddle whose gauge reads measured(x, t, target)."""
+def paddle_with(measured, drift_limit=None, excursion=0.1, interval=0.0, delay=False):
+    """A Wave #1 paddle whose gauge, 0.1 m out, reads measured(x, t, target)."""
     paddle = RegularPaddle(H, T, DEPTH, 2, ramp_time=T)
     target = lambda x, t: 0.5 * H * np.sin(2 * np.pi * t / T)  # noqa: E731
     clock = {"t": 0.0}
     probe = lambda engine, x: measured(x, clock["t"], target)  # noqa: E731
     awas = AbsorbingPaddle(paddle, target, probe, 0.0, DEPTH, G, 0.1, interval, excursion,
-                           drift_limit, 5 * T)
+                           drift_limit, 5 * T, delay)
     return awas, paddle, clock
 
 
@@ -59,17 +59,55 @@ def test_a_reflected_wave_moves_the_paddle_by_its_long_wave_velocity():
     assert awas.values[2] == pytest.approx(rate)
 
 
+def test_with_the_delay_the_correction_acts_when_the_wave_reaches_the_face():
+    # A reflected trough reaches the gauge (0.1 m out) at 0.5 s; the face tau = 0.1 / sqrt(g d)
+    # later, and so does the correction: none before, the full U_R from then on.
+    eta_r, dt = 0.01, 1e-3
+    measured = lambda x, t, target: target(x, t) - (eta_r if t >= 0.5 else 0.0)  # noqa: E731
+    awas, _, clock = paddle_with(measured, delay=True)
+    tau, rate, u_r = 0.1 / np.sqrt(G * DEPTH), eta_r * np.sqrt(G / DEPTH), []
+    t = 0.0
+    while t < 1.0:
+        clock["t"] = t
+        awas.velocity(t, dt, None)
+        u_r.append((t, awas.values[2]))
+        t += dt
+    u_r = np.array(u_r)
+    assert np.all(u_r[u_r[:, 0] < 0.5 + tau - dt, 1] == 0.0)
+    assert np.allclose(u_r[u_r[:, 0] > 0.5 + tau + dt, 1], rate)
+
+
+def test_a_restored_loop_goes_on_as_the_one_it_was_saved_from():
+    # The checkpoint carries the delay's history of eta_R: a loop restored half-way moves
+    # exactly as the one that ran through.
+    measured = lambda x, t, target: 0.8 * target(x, t)  # noqa: E731
+    whole, _, clock = paddle_with(measured, interval=0.01, delay=True)
+    path = drive(whole, clock, 2.0)
+    half, _, clock2 = paddle_with(measured, interval=0.01, delay=True)
+    drive(half, clock2, 1.0)
+    restored, _, clock3 = paddle_with(measured, interval=0.01, delay=True)
+    restored.restore(half.state())
+    t, rest = 1.0, []
+    while t < 2.0 - 1e-12:
+        clock3["t"] = t
+        restored.velocity(t, 1e-3, None)
+        t += 1e-3
+        rest.append(restored.e)
+    assert rest[-1] == pytest.approx(path[-1, 1], abs=1e-12)
+
+
 class _StillPaddle:
     def velocity(self, t):
         return 0.0
 
 
-def channel_energy_left(absorbing: bool, sign: float = 1.0) -> float:
+def channel_energy_left(absorbing: bool, distance: float = 0.05, delay: bool = True,
+                        sign: float = 1.0) -> float:
     """A hump of linear long waves (d = 0.3 m, 5 mm high, 1 m wide) sent towards a paddle that
     has nothing to generate (eta_I = 0), in a staggered-grid linear shallow-water channel whose
-    left face the paddle moves (its flux d U); the energy still in the channel after the hump
-    would have come back, against the energy sent. sign = -1: the paddle of the paper's printed
-    eq. 15 (U_I - U_R)."""
+    left face the paddle moves (its flux d U), its gauge `distance` out; the energy still in
+    the channel when the hump would have come back, against the energy sent. sign = -1: the
+    paddle of the paper's printed eq. 15 (U_I - U_R)."""
     depth, dx, length = 0.3, 0.01, 12.0
     c = np.sqrt(G * depth)
     x = (np.arange(int(length / dx)) + 0.5) * dx
@@ -77,10 +115,9 @@ def channel_energy_left(absorbing: bool, sign: float = 1.0) -> float:
     u = np.zeros(len(x) + 1)
     u[1:-1] = -np.sqrt(G / depth) * 0.5 * (eta[1:] + eta[:-1])  # running towards -x
     probe = lambda engine, xg: float(np.interp(xg, x, eta))  # noqa: E731
-    awas = AbsorbingPaddle(_StillPaddle(), lambda xg, t: 0.0, probe, 0.0, depth, G, 0.05, 0.0,
-                           1.0, None, 1.0)
-    if sign < 0:
-        awas.celerity_factor *= -1.0
+    awas = AbsorbingPaddle(_StillPaddle(), lambda xg, t: 0.0, probe, 0.0, depth, G, distance,
+                           0.0, 1.0, None, 1.0, delay)
+    awas.celerity_factor *= sign
 
     def energy():
         return np.sum(G * eta**2 + depth * (0.5 * (u[1:] + u[:-1])) ** 2) * dx / 2
@@ -96,12 +133,15 @@ def channel_energy_left(absorbing: bool, sign: float = 1.0) -> float:
 
 def test_the_loop_absorbs_a_long_wave_that_comes_back_to_the_paddle():
     # Schaffer & Klopman (2000): in shallow water the paddle moving at sqrt(g/d) (2 eta_I -
-    # eta) absorbs what reaches it. A fixed paddle sends the whole hump back; the AWAS loop
-    # keeps under 1 % of its energy (what the gauge 5 cm out, read before the hump meets the
-    # face, misses); with the paper's printed sign the paddle pushes the hump back harder.
+    # eta) absorbs what reaches it. A fixed paddle sends the whole hump back. With the gauge
+    # out at distance and eta_R used when the wave reaches the face (`delay`), the loop keeps
+    # under 1 % of the energy at 0.05 and 0.3 m; used at once (the seed) it keeps more the
+    # farther the gauge, and with the paper's printed sign the paddle pushes the hump back.
     assert channel_energy_left(absorbing=False) == pytest.approx(1.0, abs=0.02)
-    assert channel_energy_left(absorbing=True) < 0.01
-    assert channel_energy_left(absorbing=True, sign=-1.0) > 1.0
+    assert channel_energy_left(True, 0.05) < 0.01
+    assert channel_energy_left(True, 0.3) < 0.01
+    assert channel_energy_left(True, 0.3, delay=False) > 0.05
+    assert channel_energy_left(True, 0.05, delay=False, sign=-1.0) > 1.0
 
 
 def test_drift_correction_bounds_the_paddle_that_a_biased_gauge_pushes_away():
@@ -163,7 +203,7 @@ def test_an_absorbing_run_records_its_loop_and_resumes_it(tmp_path):
 
     data = small_dike_case(tmax=0.3)
     data["numerics"]["dp"] = 0.05
-    data["wavemaker"]["awas"] = {"sample_interval": 0.02}
+    data["wavemaker"]["awas"] = {"sample_interval": 0.02, "delay": False}
     data["output"]["checkpoint_every"] = 100
     case = validate_case(data)
     open_run(case, tmp_path / "whole", threads=1).run()
@@ -178,7 +218,8 @@ def test_an_absorbing_run_records_its_loop_and_resumes_it(tmp_path):
             assert name in a and np.all(np.isfinite(a[name].values)), name
         np.testing.assert_allclose(a["wavemaker_dx"].values[-1], b["wavemaker_dx"].values[-1],
                                    atol=1e-9)
-        # U_R is what the loop says: the target minus the measured surface, times sqrt(g/d).
+        # U_R is what the loop says: the target minus the measured surface, times sqrt(g/d)
+        # (undelayed here; the delay's own test is above).
         u_r = (a["wavemaker_eta_target"] - a["wavemaker_eta_sph"]).values * np.sqrt(9.81 / 0.3)
         np.testing.assert_allclose(a["wavemaker_u_r"].values, u_r, atol=1e-9)
     from hybridflume.report import write_report

@@ -313,6 +313,9 @@ class ActiveAbsorption(_Strict):
     sample_interval: float | None = Field(
         None, gt=0, description="time between measurements of eta_SPH [s]; default T/50 "
         "(T the period or Tp)")
+    delay: bool = Field(True, description="use the surface measured gauge_distance / sqrt(g d) "
+                        "earlier: the time a reflected wave takes from the gauge to the face "
+                        "(`sph.awas`); false: at once, as the seed")
     drift_correction: bool = Field(True, description="pull the paddle back to rest when it "
                                    "drifts (the seed's drift correction)")
     drift_limit: float = Field(0.8, gt=0, lt=1, description="fraction of the paddle's largest "

@@ -99,7 +99,7 @@ def absorbing_paddle(case: Case, setup: Setup, particles, paddle, excursion):
         a.sample_interval if a.sample_interval is not None else period / 50.0,
         max(abs(excursion[0]), abs(excursion[1])),
         a.drift_limit if a.drift_correction else None,
-        a.drift_time if a.drift_time is not None else 5.0 * period)
+        a.drift_time if a.drift_time is not None else 5.0 * period, a.delay)
 
 
 def generation_period(case: Case, setup: Setup, target: HarmonicKinematics | None = None
