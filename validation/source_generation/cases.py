@@ -43,7 +43,8 @@ class Condition:
 CASE1 = Condition("case1", 0.1, 1.6, 0.8)       # seed appendix A section III (L = 3.55 m)
 LONG = Condition("long", 0.08, 2.0, 0.5)        # kd 0.77, Ursell 10.8
 SHORT = Condition("short", 0.05, 1.2, 0.4)      # kd 1.28
-CONDITIONS = {c.name: c for c in (CASE1, LONG, SHORT)}
+WAVE1 = Condition("wave1", 0.15, 2.0, 0.66)     # seed appendix D Wave #1 (kd 0.92)
+CONDITIONS = {c.name: c for c in (CASE1, LONG, SHORT, WAVE1)}
 
 # The seed's section V numerics (coefsound 10; coefh as the default 1.2 rather than its 1.9).
 NUMERICS = {"coefsound": 10.0}
@@ -55,15 +56,16 @@ def _zone(c: Condition, x: float, width: float, **zone) -> dict:
 
 
 def propagation(c: Condition, dp: float, lwsg: float = 1.0, tmax: float | None = None,
-                **zone) -> tuple[dict, dict]:
-    """(case, analysis window and gauges) of the section III tank."""
+                end_damping: float = 1.0, **zone) -> tuple[dict, dict]:
+    """(case, analysis window and gauges) of the section III tank; the far-end damping zone
+    end_damping wavelengths long."""
     L = c.length
     width = L / lwsg
     x_c = L + width / 2  # one wavelength of damping behind the zone
     edge = x_c + width / 2
     gauges = [edge + 0.5 * L, edge + 0.75 * L, edge + L]
     x_end = edge + 2.0 * L
-    x_max = x_end + L
+    x_max = x_end + end_damping * L
     # Fully developed from ramp + (x - x_c) / c_g at the last gauge; three periods.
     start = c.ramp + (gauges[-1] - x_c) / c.group_velocity + c.period
     window = (start, start + 3 * c.period)
@@ -73,10 +75,10 @@ def propagation(c: Condition, dp: float, lwsg: float = 1.0, tmax: float | None =
                        "checkpoint_every": 20000},
             "domain": {"bathymetry": [[0.0, -c.depth], [x_max, -c.depth]], "x_max": x_max},
             "source_generation": [_zone(c, x_c, width, **zone)],
-            "damping": [{"x0": x_end, "length": L}],
+            "damping": [{"x0": x_end, "length": end_damping * L}],
             "gauges": [{"name": f"g{i + 1}", "kind": "elevation", "x": round(x, 4)}
                        for i, x in enumerate(gauges)]}
-    return data, {"window": window, "gauges": gauges}
+    return data, {"window": window, "gauges": gauges, "edge": edge}
 
 
 def wall(c: Condition, dp: float, lwsg: float = 1.0, **zone) -> tuple[dict, dict]:
@@ -175,12 +177,20 @@ def write_theory_record(kin, x, depth: float, times, layers: int, path: Path) ->
 
 def irregular(c: Condition, dp: float, tmax: float, **zone) -> tuple[dict, dict]:
     """The section III tank of `propagation` with a JONSWAP sea (Hm0 = H, Tp = T, gamma 3.3,
-    100 components, order 2: with its bound long wave), zone width one peak wavelength."""
-    data, info = propagation(c, dp, 1.0, tmax=tmax)
+    100 components, order 2: with its bound long wave), zone width one peak wavelength. The
+    far-end damping is three peak wavelengths long (one reflects the longer components back
+    into the gauges' records), a fourth gauge `m` 0.1 Lp past g2 makes (g2, m, g3) a
+    Mansard & Funke array (spacings 0.1 and 0.25 Lp), and snapshots every 2 s give the
+    water volume in front of the zone (`fluid_volume`)."""
+    data, info = propagation(c, dp, 1.0, tmax=tmax, end_damping=3.0)
     sg = data["source_generation"][0]
     for key in ("height", "period"):
         sg.pop(key)
     sg.update(type="irregular", hm0=c.height, tp=c.period, gamma=3.3, components=100, seed=1,
               **zone)
     data["title"] = f"SG irregular {c.name} dp {dp}"
-    return data, {"window": (info["window"][0], tmax), "gauges": info["gauges"]}
+    data["output"]["snapshot_interval"] = 2.0
+    array = [info["gauges"][1], info["gauges"][1] + 0.1 * c.length, info["gauges"][2]]
+    data["gauges"].append({"name": "m", "kind": "elevation", "x": round(array[1], 4)})
+    return data, {"window": (info["window"][0], tmax), "gauges": info["gauges"],
+                  "array": array, "front": (info["edge"], data["damping"][0]["x0"])}

@@ -55,9 +55,19 @@ def run_case(data: dict, name: str, threads: int | None) -> tuple[xr.Dataset, di
 
 
 def sea_state(ds: xr.Dataset, data: dict, info: dict) -> dict:
-    """Hm0 and Tm-1,0 (0.5-3 fp) at each gauge against the target spectrum's, and the
-    low-frequency band (below 0.5 fp) against the bound long wave of the target (its
-    depth-uniform modes, `waves.kinematics.irregular_kinematics`), Hm0 = 4 sqrt(sum A^2 / 2)."""
+    """Hm0 and Tm-1,0 (0.5-3 fp) at each gauge, and the incident sea of Mansard & Funke over
+    the array (g2, m, g3), against two references: the components' spectrum (Hm0 = 4 sqrt(sum
+    a^2 / 2)) and the target's own surface at the gauge over the same window (a 50 s record
+    of a 100-component sea does not hold the spectrum's variance: as for the piston,
+    `validation/wave1`). The band below 0.5 fp against the target's there (its bound long
+    wave): as the piston's test does (validation/wave1), the elevation less the target's linear
+    sea, linearly detrended (the gauges' mean drifts, README) and low-passed at 0.5 fp,
+    against the target's bound long wave treated alike: std and correlation."""
+    import warnings
+
+    from scipy import signal
+
+    from hybridflume.analysis.reflection import ReflectionWarning, reflection_analysis
     from hybridflume.analysis.spectral import spectral_parameters, variance_spectrum
     from hybridflume.case.setup import resolve_setup
     from hybridflume.sph.source_generation import source_components, target_kinematics
@@ -67,26 +77,67 @@ def sea_state(ds: xr.Dataset, data: dict, info: dict) -> dict:
     setup = resolve_setup(case)
     fp = 1.0 / sg.tp
     comp = source_components(sg)
-    f = np.asarray(comp.frequency)
-    a = np.asarray(comp.amplitude)
+    f, a = np.asarray(comp.frequency), np.asarray(comp.amplitude)
     band = (f >= 0.5 * fp) & (f <= 3 * fp)
-    target = {"hm0": 4 * np.sqrt(np.sum(a[band] ** 2) / 2),
-              "tm_10": float(np.sum(a[band] ** 2 / f[band]) / np.sum(a[band] ** 2)),
-              "hm0_requested": sg.hm0}
     kin = target_kinematics(sg, setup, case.numerics.tmax)
-    target["hm0_bound"] = float(4 * np.sqrt(np.sum(kin.eta_amp[kin.uniform] ** 2) / 2))
+    out = {"components": {"hm0": 4 * np.sqrt(np.sum(a[band] ** 2) / 2),
+                          "tm_10": float(np.sum(a[band] ** 2 / f[band]) / np.sum(a[band] ** 2)),
+                          "hm0_bound": float(4 * np.sqrt(np.sum(kin.eta_amp[kin.uniform] ** 2)
+                                                         / 2))}}
     t = ds["time"].values
-    sel = t >= info["window"][0]
-    fs = 1.0 / np.median(np.diff(t))
-    out = {"target": target, "window": [info["window"][0], float(t[-1])]}
-    for name in (v for v in ds.data_vars if v.endswith("_eta")):
-        s = variance_spectrum(ds[name].values[sel], fs, nperseg=int(20 * sg.tp * fs))
-        p = spectral_parameters(s, 0.5 * fp, 3 * fp)
-        low = spectral_parameters(s, 0.0, 0.5 * fp)
-        out[name] = {"hm0": p.hm0, "tm_10": p.tm_10, "hm0_low": low.hm0,
-                     "hm0_error_percent": 100 * (p.hm0 / target["hm0"] - 1),
-                     "tm_10_error_percent": 100 * (p.tm_10 / target["tm_10"] - 1)}
+    sel = (t >= info["window"][0]) & (t <= info["window"][1])
+    t, fs = t[sel], 1.0 / np.median(np.diff(t))
+    out["window"] = [float(t[0]), float(t[-1])]
+
+    def parameters(eta):
+        s = variance_spectrum(eta - eta.mean(), fs, nperseg=int(20 * sg.tp * fs))
+        return spectral_parameters(s, 0.5 * fp, 3 * fp), spectral_parameters(s, 0.0, 0.5 * fp)
+
+    gauges = {g["name"]: g["x"] for g in data["gauges"]}
+    for name, x in gauges.items():
+        (p, low), (q, qlow) = (parameters(e) for e in (ds[f"{name}_eta"].values[sel],
+                                                       kin.eta(np.full_like(t, x), t)))
+        out[name] = {"hm0": p.hm0, "hm0_target": q.hm0, "tm_10": p.tm_10, "tm_10_target": q.tm_10,
+                     "hm0_low": low.hm0, "hm0_low_target": qlow.hm0,
+                     "hm0_error_percent": 100 * (p.hm0 / q.hm0 - 1),
+                     "tm_10_error_percent": 100 * (p.tm_10 / q.tm_10 - 1)}
+    linear = target_kinematics(sg.model_copy(update={"order": 1}), setup, case.numerics.tmax)
+    low_pass = signal.butter(4, 0.5 * fp, fs=fs, output="sos")
+    for name, x in gauges.items():
+        xs = np.full_like(t, x)
+        sea = linear.eta(xs, t)
+        residual, bound = (signal.sosfiltfilt(low_pass, signal.detrend(e)) for e in
+                           (ds[f"{name}_eta"].values[sel] - sea, kin.eta(xs, t) - sea))
+        out[name].update(long_std=float(residual.std()), long_std_bound=float(bound.std()),
+                         long_correlation=float(np.corrcoef(residual, bound)[0, 1]))
+    records = np.array([ds[f"{g}_eta"].values[sel] for g in ("g2", "m", "g3")])
+    with warnings.catch_warnings():
+        # Each pair's singular frequencies (n L/2 apart) differ: the other two cover them.
+        warnings.simplefilter("ignore", ReflectionWarning)
+        r = reflection_analysis(records - records.mean(axis=1, keepdims=True), info["array"],
+                                fs, setup.depth(info["array"][0]), fmin=0.5 * fp, fmax=3 * fp)
+    q, _ = parameters(kin.eta(np.full_like(t, info["array"][0]), t))
+    out["incident"] = {"hm0": r.attrs["Hm0_incident"], "tm_10": r.attrs["Tm_10_incident"],
+                       "Kr": r.attrs["Kr"], "hm0_target": q.hm0, "tm_10_target": q.tm_10,
+                       "hm0_error_percent": 100 * (r.attrs["Hm0_incident"] / q.hm0 - 1),
+                       "tm_10_error_percent": 100 * (r.attrs["Tm_10_incident"] / q.tm_10 - 1)}
     return out
+
+
+def fluid_volume(run_dir: Path, front: tuple[float, float], depth: float, dp: float) -> dict:
+    """The water in front of the zone (between its shore edge and the far-end damping) from
+    the snapshots, as a mean level: (fluid particles there) dp^2 / length - d. Mass, unlike a
+    gauge's surface, which reads the free surface's particle disorder too."""
+    from hybridflume.io.vtk import read_vtp
+    from hybridflume.report.html import snapshot_list
+
+    times, levels = [], []
+    for t, path in snapshot_list(run_dir):
+        p = read_vtp(path)
+        fluid = (p["type"] == 0) & (p["x"] >= front[0]) & (p["x"] < front[1])
+        times.append(t)
+        levels.append(np.sum(fluid) * dp * dp / (front[1] - front[0]) - depth)
+    return {"time": times, "level_percent_of_d": (100 * np.array(levels) / depth).round(3).tolist()}
 
 
 def read_swash_gauges() -> xr.Dataset:
@@ -151,6 +202,7 @@ def main() -> None:
         sg["source"] = f"run:{record}"
     elif a.kind == "irregular":
         data, info = irregular(c, a.dp, a.tmax, **zone)
+        name += "_end3"
     else:
         build = propagation if a.kind == "propagation" else wall
         data, info = build(c, a.dp, a.lwsg, **zone)
@@ -172,6 +224,7 @@ def main() -> None:
             out[g]["error_percent"] = 100 * (out[g]["H_sph"] / out[g]["H_source"] - 1)
     elif a.kind == "irregular":
         out.update(sea_state(ds, data, info))
+        out["volume"] = fluid_volume(HERE / "runs" / name, info["front"], c.depth, a.dp)
     elif a.kind in ("propagation", "theoryfile"):
         heights = [mean_height(t, ds[g].values, info["window"]) for g in gauges]
         out.update(window=info["window"], heights=heights,
