@@ -80,6 +80,8 @@ def irregular_case(dp: float, tmax: float, tank: str, drift: bool, delay: bool =
                          "order": 2, "ramp_time": 2.0}
     if wall:
         data["wavemaker"]["awas"] = {"drift_correction": drift, "delay": delay}
+        # Room behind the face for twice the open-loop stroke (the correction adds to it).
+        data["domain"]["x_min"] = data["domain"]["bathymetry"][0][0] = -1.2
     data["output"].update(snapshot_interval=1000.0, checkpoint_every=20000)
     return data
 
