@@ -21,11 +21,12 @@ from typing import Annotated, ClassVar, Literal
 
 import numpy as np
 import tomllib
-from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
+from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator, model_validator
 from pydantic_core import PydanticCustomError
 
 Point = tuple[float, float]
-_NUMBERS = (float, int, float | None, int | None)
+_NEEDED = {**dict.fromkeys((float, int, float | None, int | None), "a number"),
+           **dict.fromkeys((bool, bool | None), "true or false")}
 
 
 class CaseError(ValueError):
@@ -50,14 +51,16 @@ class _Strict(BaseModel):
 
     @model_validator(mode="before")
     @classmethod
-    def _no_quoted_numbers(cls, data):
-        # pydantic would read dp = "0.02" as 0.02: a quoted number is most often a slip (a
-        # value pasted with its quotes), so it is refused rather than guessed.
+    def _no_quoted_values(cls, data):
+        # pydantic would read dp = "0.02" as 0.02 and delay = "no" as false: a quoted number
+        # or switch is most often a slip (a value pasted with its quotes), so it is refused
+        # rather than guessed.
         if isinstance(data, dict):
-            quoted = [(k, v) for k, v in data.items() if isinstance(v, str)
-                      and k in cls.model_fields and cls.model_fields[k].annotation in _NUMBERS]
+            quoted = [(k, v, _NEEDED[cls.model_fields[k].annotation])
+                      for k, v in data.items() if isinstance(v, str) and k in cls.model_fields
+                      and cls.model_fields[k].annotation in _NEEDED]
             if quoted:
-                raise PydanticCustomError("quoted_number", "numbers given as text: {quoted}",
+                raise PydanticCustomError("quoted_value", "values given as text: {quoted}",
                                           {"quoted": quoted})
         return data
 
@@ -331,18 +334,24 @@ class Wavemaker(_WaveParameters):
     type: Literal["regular", "irregular", "solitary", "series"]
     x: float = Field(description="rest position of the piston face [m]")
     file: str | None = Field(None, description="series: file of (t [s], e [m]) rows")
-    awas: bool | ActiveAbsorption = Field(
-        False, description="active absorption: true (defaults) or a table of its settings")
+    awas: ActiveAbsorption | None = Field(
+        None, description="active absorption: true (defaults) or a table of its settings")
     _section: ClassVar[str] = "wavemaker"
     _needs: ClassVar[dict] = {"regular": ("height", "period"), "irregular": ("hm0", "tp"),
               "solitary": ("height",), "series": ("file",)}
 
+    @field_validator("awas", mode="before")
+    @classmethod
+    def _awas_switch(cls, value):
+        # true / false switch the defaults on and off; a table sets them.
+        if isinstance(value, bool):
+            return {} if value else None
+        return value
+
     @property
     def absorption(self) -> ActiveAbsorption | None:
         """The AWAS settings, None when it is off."""
-        if self.awas is True:
-            return ActiveAbsorption()
-        return self.awas or None
+        return self.awas
 
 
 class SourceGeneration(_WaveParameters):
@@ -649,9 +658,9 @@ def format_errors(err: ValidationError) -> str:
         if e["type"] == "value_error":
             lines.append(str(e["msg"]).removeprefix("Value error, "))
             continue
-        if e["type"] == "quoted_number":
-            lines += [f"{loc + '.' if loc else ''}{k} = {v!r}: a number is needed, not text; "
-                      "fix: write it without quotes" for k, v in e["ctx"]["quoted"]]
+        if e["type"] == "quoted_value":
+            lines += [f"{loc + '.' if loc else ''}{k} = {v!r}: {need} is needed, not text; "
+                      "fix: write it without quotes" for k, v, need in e["ctx"]["quoted"]]
             continue
         ctx = dict(e.get("ctx", {}))
         ctx["allowed"] = ", ".join(_allowed_keys(Case, e["loc"]))

@@ -163,6 +163,14 @@ CASES = {
          "motion": {"type": "oscillation", "amplitude": [0.3, 0.0], "period": 2.0}},
         {"name": "wall", "kind": "vertical_wall", "x": 1.0, "thickness": 0.1, "crest": 0.1}]),
         "moves into 'wall'"),
+    # active absorption
+    "awas_delay_word": (case(PISTON_SPH, [(("wavemaker", "awas"), {"delay": "yes"})]),
+                        "wavemaker.awas.delay"),
+    "awas_drift_limit_above_one": (case(PISTON_SPH, [(("wavemaker", "awas"),
+                                                      {"drift_limit": 1.5})]),
+                                   "wavemaker.awas.drift_limit = 1.5"),
+    "awas_unknown_key": (case(PISTON_SPH, [(("wavemaker", "awas"), {"gauge_dist": 0.1})]),
+                         "correct its spelling"),
     # source generation
     "source_without_target": (case(SPH, source_generation=[{"x": 1.0, "width": 0.8}]),
                               "give either type"),
