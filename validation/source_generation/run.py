@@ -111,13 +111,20 @@ def sea_state(ds: xr.Dataset, data: dict, info: dict) -> dict:
         out[name].update(long_std=float(residual.std()), long_std_bound=float(bound.std()),
                          long_correlation=float(np.corrcoef(residual, bound)[0, 1]))
     records = np.array([ds[f"{g}_eta"].values[sel] for g in ("g2", "m", "g3")])
+    # Up to 0.9 of the frequency at which the array's widest pair is half a wavelength apart
+    # (about 1.5 fp): above it every pair in turn is singular for some band.
+    depth = float(setup.depth(info["array"][0]))
+    k = 0.9 * np.pi / (info["array"][2] - info["array"][0])
+    fmax = float(np.sqrt(setup.g * k * np.tanh(k * depth)) / (2 * np.pi))
     with warnings.catch_warnings():
-        # Each pair's singular frequencies (n L/2 apart) differ: the other two cover them.
         warnings.simplefilter("ignore", ReflectionWarning)
         r = reflection_analysis(records - records.mean(axis=1, keepdims=True), info["array"],
-                                fs, setup.depth(info["array"][0]), fmin=0.5 * fp, fmax=3 * fp)
-    q, _ = parameters(kin.eta(np.full_like(t, info["array"][0]), t))
-    out["incident"] = {"hm0": r.attrs["Hm0_incident"], "tm_10": r.attrs["Tm_10_incident"],
+                                fs, depth, fmin=0.5 * fp, fmax=fmax)
+    target_record = kin.eta(np.full_like(t, info["array"][0]), t)
+    s = variance_spectrum(target_record - target_record.mean(), fs, nperseg=int(20 * sg.tp * fs))
+    q = spectral_parameters(s, 0.5 * fp, fmax)
+    out["incident"] = {"band": [0.5 * fp, fmax],
+                       "hm0": r.attrs["Hm0_incident"], "tm_10": r.attrs["Tm_10_incident"],
                        "Kr": r.attrs["Kr"], "hm0_target": q.hm0, "tm_10_target": q.tm_10,
                        "hm0_error_percent": 100 * (r.attrs["Hm0_incident"] / q.hm0 - 1),
                        "tm_10_error_percent": 100 * (r.attrs["Tm_10_incident"] / q.tm_10 - 1)}
@@ -126,8 +133,10 @@ def sea_state(ds: xr.Dataset, data: dict, info: dict) -> dict:
 
 def fluid_volume(run_dir: Path, front: tuple[float, float], depth: float, dp: float) -> dict:
     """The water in front of the zone (between its shore edge and the far-end damping) from
-    the snapshots, as a mean level: (fluid particles there) dp^2 / length - d. Mass, unlike a
-    gauge's surface, which reads the free surface's particle disorder too."""
+    the snapshots, as a change of mean level from the first (at rest): (fluid particles there)
+    dp^2 / length. Mass, unlike a gauge's surface, which reads the free surface's particle
+    disorder too. (At rest the lattice holds whole rows: where d/dp is not whole, its level
+    differs from d.)"""
     from hybridflume.io.vtk import read_vtp
     from hybridflume.report.html import snapshot_list
 
@@ -136,8 +145,9 @@ def fluid_volume(run_dir: Path, front: tuple[float, float], depth: float, dp: fl
         p = read_vtp(path)
         fluid = (p["type"] == 0) & (p["x"] >= front[0]) & (p["x"] < front[1])
         times.append(t)
-        levels.append(np.sum(fluid) * dp * dp / (front[1] - front[0]) - depth)
-    return {"time": times, "level_percent_of_d": (100 * np.array(levels) / depth).round(3).tolist()}
+        levels.append(np.sum(fluid) * dp * dp / (front[1] - front[0]))
+    change = np.array(levels) - levels[0]
+    return {"time": times, "level_percent_of_d": (100 * change / depth).round(3).tolist()}
 
 
 def read_swash_gauges() -> xr.Dataset:
