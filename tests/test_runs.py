@@ -129,3 +129,21 @@ def test_a_live_run_holds_its_directory(tmp_path):
         open_run(validate_case(data), tmp_path / "run", overwrite=True, threads=1)
     live.run()  # releases it at the end
     open_run(validate_case(data), tmp_path / "run", overwrite=True, threads=1)
+
+
+def test_run_to_end_finishes_a_killed_run_and_does_not_repeat_a_finished_one(tmp_path):
+    # A study's runs span sessions: run_to_end continues the one killed after its checkpoint
+    # (to the uninterrupted run's end) and, once finished, returns its summary without running.
+    from hybridflume.runs import run_to_end
+
+    data = _channel(tmax=3.0)
+    data["output"] = {"checkpoint_every": 100}
+    case = validate_case(data)
+    open_run(case, tmp_path / "part", threads=1).run(max_steps=150)
+    (tmp_path / "part" / "run_summary.json").unlink()  # killed: no summary written
+    summary = run_to_end(case, tmp_path / "part", threads=1)
+    whole = open_run(case, tmp_path / "whole", threads=1).run()
+    assert summary["steps"] == whole.steps
+    log = (tmp_path / "part" / "run.log").read_text()
+    assert run_to_end(case, tmp_path / "part", threads=1) == summary
+    assert (tmp_path / "part" / "run.log").read_text() == log

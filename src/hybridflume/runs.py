@@ -10,10 +10,12 @@ Example
 
 from __future__ import annotations
 
+import json
 from pathlib import Path
 
 from .case.schema import Case
-from .io.rundir import SolverRun
+from .io.checkpoint import CHECKPOINT
+from .io.rundir import SUMMARY, SolverRun
 from .sph.run import SPHRun
 from .waves2dv.run import WaveModelRun
 
@@ -24,3 +26,14 @@ def open_run(case: Case, run_dir: str | Path, resume: bool = False, overwrite: b
              threads: int | None = None) -> SolverRun:
     """The run of the case's solver in run_dir: a new one, or (resume) the killed one there."""
     return RUNS[case.solver](case, run_dir, resume=resume, overwrite=overwrite, threads=threads)
+
+
+def run_to_end(case: Case, run_dir: str | Path, threads: int | None = None) -> dict:
+    """Run the case into run_dir to its end, continuing from the checkpoint a killed run left
+    there and not again once it has finished, i.e. written its run_summary.json (a study's
+    runs can span sessions); returns that summary."""
+    run_dir = Path(run_dir)
+    if not (run_dir / SUMMARY).exists():
+        resume = (run_dir / CHECKPOINT).exists()
+        open_run(case, run_dir, resume=resume, overwrite=not resume, threads=threads).run()
+    return json.loads((run_dir / SUMMARY).read_text())

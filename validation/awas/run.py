@@ -44,7 +44,7 @@ import xarray as xr
 from hybridflume.analysis.reflection import reflection_analysis
 from hybridflume.analysis.spectral import harmonic_fit
 from hybridflume.case.schema import validate_case
-from hybridflume.runs import open_run
+from hybridflume.runs import run_to_end
 
 HERE = Path(__file__).parent
 sys.path.insert(0, str(HERE.parents[1] / "tests"))
@@ -133,14 +133,9 @@ def beach_reflection(ds: xr.Dataset, sea: str) -> dict:
 
 
 def run(data: dict, name: str, threads: int | None) -> tuple[xr.Dataset, dict]:
-    run_dir = HERE / "runs" / name
-    summary = run_dir / "run_summary.json"
-    if not summary.exists():
-        resume = (run_dir / "checkpoint.npz").exists()
-        open_run(validate_case(data), run_dir, resume=resume, overwrite=not resume,
-                 threads=threads).run()
-    with xr.open_dataset(run_dir / "gauges.nc") as ds:
-        return ds.load(), json.loads(summary.read_text())
+    summary = run_to_end(validate_case(data), HERE / "runs" / name, threads)
+    with xr.open_dataset(HERE / "runs" / name / "gauges.nc") as ds:
+        return ds.load(), summary
 
 
 def first_harmonic(t, eta, window) -> float:

@@ -19,7 +19,7 @@ import xarray as xr
 
 from hybridflume.analysis.zero_crossing import individual_waves
 from hybridflume.case.schema import validate_case
-from hybridflume.runs import open_run
+from hybridflume.runs import run_to_end
 
 sys.path.insert(0, str(Path(__file__).parent))
 from cases import (  # noqa: E402
@@ -43,15 +43,9 @@ def mean_height(t, eta, window) -> float:
 
 
 def run_case(data: dict, name: str, threads: int | None) -> tuple[xr.Dataset, dict]:
-    run_dir = HERE / "runs" / name
-    summary_file = run_dir / "run_summary.json"
-    if not summary_file.exists():
-        resume = (run_dir / "checkpoint.npz").exists()
-        open_run(validate_case(data), run_dir, resume=resume, overwrite=not resume,
-                 threads=threads).run()
-    with xr.open_dataset(run_dir / "gauges.nc") as ds:
-        ds = ds.load()
-    return ds, json.loads(summary_file.read_text())
+    summary = run_to_end(validate_case(data), HERE / "runs" / name, threads)
+    with xr.open_dataset(HERE / "runs" / name / "gauges.nc") as ds:
+        return ds.load(), summary
 
 
 def sea_state(ds: xr.Dataset, data: dict, info: dict) -> dict:
