@@ -27,8 +27,8 @@ long-wave channel (d 0.3 m, tests/test_awas.py) keeps 0.02 % / 0.35 % of its ene
 gauge 0.05 / 0.3 m out, against 0.15 % / 10.5 % undelayed; on d 0.66 m with the gauge 0.5 m
 out, humps 0.4-1 m wide come back 3-60 times stronger undelayed, 0.1-0.5 % delayed.
 Drift correction (the seed: once 80 % of the stroke is reached the paddle is forced back,
-slowly and smoothly): U_D = -s e / tau with s = smoothstep((|e| - f E) / ((1 - f) E)) rising
-from 0 at f E to 1 at E, E the largest theoretical excursion, f = drift_limit, tau = drift_time.
+slowly and smoothly): U_D = -s e / T_D with s = smoothstep((|e| - f E) / ((1 - f) E)) rising
+from 0 at f E to 1 at E, E the largest theoretical excursion, f = drift_limit, T_D = drift_time.
 """
 
 from __future__ import annotations
