@@ -86,17 +86,21 @@ def irregular_case(dp: float, tmax: float, tank: str, drift: bool, delay: bool =
     return data
 
 
+def wg_reflection(ds: xr.Dataset, sel, band: tuple[float, float]) -> dict:
+    """Mansard & Funke over WG1-3 on the samples sel, in band [Hz]: its attributes."""
+    t = ds["time"].values
+    records = np.array([ds[f"wg{i}_eta"].values[sel] for i in (1, 2, 3)])
+    return reflection_analysis(records, WAVE1.gauges, 1.0 / np.median(np.diff(t)), WAVE1.depth,
+                               fmin=band[0], fmax=band[1]).attrs
+
+
 def irregular_summary(ds: xr.Dataset) -> dict:
     t = ds["time"].values
-    sel = t >= IRREGULAR_FROM
-    fs = 1.0 / np.median(np.diff(t))
-    records = np.array([ds[f"wg{i}_eta"].values[sel] for i in (1, 2, 3)])
-    r = reflection_analysis(records - records.mean(axis=1, keepdims=True), WAVE1.gauges, fs,
-                            WAVE1.depth, fmin=IRREGULAR_BAND[0], fmax=IRREGULAR_BAND[1])
+    r = wg_reflection(ds, t >= IRREGULAR_FROM, IRREGULAR_BAND)
     e = ds["wavemaker_dx"].values
     means = [float(e[(t >= a) & (t < a + WINDOW)].mean()) for a in np.arange(0.0, t[-1], WINDOW)]
-    out = {"window": [IRREGULAR_FROM, float(t[-1])], "Hm0_incident": r.attrs["Hm0_incident"],
-           "Tm_10_incident": r.attrs["Tm_10_incident"], "Kr": r.attrs["Kr"],
+    out = {"window": [IRREGULAR_FROM, float(t[-1])], "Hm0_incident": r["Hm0_incident"],
+           "Tm_10_incident": r["Tm_10_incident"], "Kr": r["Kr"],
            "paddle_mean_per_10s": np.round(means, 4).tolist(),
            "paddle_largest_excursion": float(np.max(np.abs(e)))}
     if "wavemaker_u_drift" in ds:
@@ -121,14 +125,10 @@ def beach_case(dp: float, tmax: float, sea: str) -> dict:
 
 def beach_reflection(ds: xr.Dataset, sea: str) -> dict:
     t = ds["time"].values
-    sel = t >= BEACH_FROM[sea]
-    fs = 1.0 / np.median(np.diff(t))
     band = (0.9 / WAVE1.period, 1.1 / WAVE1.period) if sea == "regular" else IRREGULAR_BAND
-    records = np.array([ds[f"wg{i}_eta"].values[sel] for i in (1, 2, 3)])
-    r = reflection_analysis(records - records.mean(axis=1, keepdims=True), WAVE1.gauges, fs,
-                            WAVE1.depth, fmin=band[0], fmax=band[1])
-    return {"window": [BEACH_FROM[sea], float(t[-1])], "band": list(band), "Kr": r.attrs["Kr"],
-            "Hm0_incident": r.attrs["Hm0_incident"],
+    r = wg_reflection(ds, t >= BEACH_FROM[sea], band)
+    return {"window": [BEACH_FROM[sea], float(t[-1])], "band": list(band), "Kr": r["Kr"],
+            "Hm0_incident": r["Hm0_incident"],
             "table3_beach": 0.114 if sea == "regular" else 0.085}
 
 
@@ -146,21 +146,18 @@ def first_harmonic(t, eta, window) -> float:
 
 def standing_windows(ds: xr.Dataset) -> list[dict]:
     t = ds["time"].values
-    fs = 1.0 / np.median(np.diff(t))
     f1 = 1.0 / WAVE1.period
     rows = []
     for start in np.arange(WINDOW, t[-1] - WINDOW + 1e-9, WINDOW):
         window = (start, start + WINDOW)
         sel = (t >= window[0]) & (t < window[1])
-        records = np.array([ds[f"wg{i}_eta"].values[sel] for i in (1, 2, 3)])
-        r = reflection_analysis(records - records.mean(axis=1, keepdims=True), WAVE1.gauges, fs,
-                                WAVE1.depth, fmin=0.9 * f1, fmax=1.1 * f1)
+        r = wg_reflection(ds, sel, (0.9 * f1, 1.1 * f1))
         row = {"window": [float(start), float(start + WINDOW)],
                "antinode": first_harmonic(t, ds["antinode_eta"].values, window),
                "node": first_harmonic(t, ds["node_eta"].values, window),
                "antinode_height": float(np.ptp(ds["antinode_eta"].values[sel])),
-               "incident": r.attrs["Hm0_incident"] / (2 * np.sqrt(2)),
-               "reflected": r.attrs["Hm0_reflected"] / (2 * np.sqrt(2))}
+               "incident": r["Hm0_incident"] / (2 * np.sqrt(2)),
+               "reflected": r["Hm0_reflected"] / (2 * np.sqrt(2))}
         if "wavemaker_dx" in ds:
             row["paddle_mean"] = float(ds["wavemaker_dx"].values[sel].mean())
         rows.append(row)

@@ -83,27 +83,26 @@ def sea_state(ds: xr.Dataset, data: dict, info: dict) -> dict:
     t, fs = t[sel], 1.0 / np.median(np.diff(t))
     out["window"] = [float(t[0]), float(t[-1])]
 
-    def parameters(eta):
+    def parameters(eta, fmax=3 * fp):
         s = variance_spectrum(eta - eta.mean(), fs, nperseg=int(20 * sg.tp * fs))
-        return spectral_parameters(s, 0.5 * fp, 3 * fp), spectral_parameters(s, 0.0, 0.5 * fp)
+        return spectral_parameters(s, 0.5 * fp, fmax), spectral_parameters(s, 0.0, 0.5 * fp)
 
-    gauges = {g["name"]: g["x"] for g in data["gauges"]}
-    for name, x in gauges.items():
-        (p, low), (q, qlow) = (parameters(e) for e in (ds[f"{name}_eta"].values[sel],
-                                                       kin.eta(np.full_like(t, x), t)))
+    linear = target_kinematics(sg.model_copy(update={"order": 1}), setup, case.numerics.tmax)
+    low_pass = signal.butter(4, 0.5 * fp, fs=fs, output="sos")
+    target = {}
+    for g in data["gauges"]:
+        name, xs = g["name"], np.full_like(t, g["x"])
+        measured, target[name] = ds[f"{name}_eta"].values[sel], kin.eta(xs, t)
+        sea = linear.eta(xs, t)
+        (p, low), (q, qlow) = parameters(measured), parameters(target[name])
+        residual, bound = (signal.sosfiltfilt(low_pass, signal.detrend(e - sea))
+                           for e in (measured, target[name]))
         out[name] = {"hm0": p.hm0, "hm0_target": q.hm0, "tm_10": p.tm_10, "tm_10_target": q.tm_10,
                      "hm0_low": low.hm0, "hm0_low_target": qlow.hm0,
                      "hm0_error_percent": 100 * (p.hm0 / q.hm0 - 1),
-                     "tm_10_error_percent": 100 * (p.tm_10 / q.tm_10 - 1)}
-    linear = target_kinematics(sg.model_copy(update={"order": 1}), setup, case.numerics.tmax)
-    low_pass = signal.butter(4, 0.5 * fp, fs=fs, output="sos")
-    for name, x in gauges.items():
-        xs = np.full_like(t, x)
-        sea = linear.eta(xs, t)
-        residual, bound = (signal.sosfiltfilt(low_pass, signal.detrend(e)) for e in
-                           (ds[f"{name}_eta"].values[sel] - sea, kin.eta(xs, t) - sea))
-        out[name].update(long_std=float(residual.std()), long_std_bound=float(bound.std()),
-                         long_correlation=float(np.corrcoef(residual, bound)[0, 1]))
+                     "tm_10_error_percent": 100 * (p.tm_10 / q.tm_10 - 1),
+                     "long_std": float(residual.std()), "long_std_bound": float(bound.std()),
+                     "long_correlation": float(np.corrcoef(residual, bound)[0, 1])}
     records = np.array([ds[f"{g}_eta"].values[sel] for g in ("g2", "m", "g3")])
     # Up to 0.9 of the frequency at which the array's widest pair is half a wavelength apart
     # (about 1.5 fp): above it every pair in turn is singular for some band.
@@ -112,11 +111,8 @@ def sea_state(ds: xr.Dataset, data: dict, info: dict) -> dict:
     fmax = float(np.sqrt(setup.g * k * np.tanh(k * depth)) / (2 * np.pi))
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", ReflectionWarning)
-        r = reflection_analysis(records - records.mean(axis=1, keepdims=True), info["array"],
-                                fs, depth, fmin=0.5 * fp, fmax=fmax)
-    target_record = kin.eta(np.full_like(t, info["array"][0]), t)
-    s = variance_spectrum(target_record - target_record.mean(), fs, nperseg=int(20 * sg.tp * fs))
-    q = spectral_parameters(s, 0.5 * fp, fmax)
+        r = reflection_analysis(records, info["array"], fs, depth, fmin=0.5 * fp, fmax=fmax)
+    q, _ = parameters(target["g2"], fmax)  # the array's first gauge
     out["incident"] = {"band": [0.5 * fp, fmax],
                        "hm0": r.attrs["Hm0_incident"], "tm_10": r.attrs["Tm_10_incident"],
                        "Kr": r.attrs["Kr"], "hm0_target": q.hm0, "tm_10_target": q.tm_10,
