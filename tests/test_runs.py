@@ -141,7 +141,9 @@ def test_run_to_end_finishes_a_killed_run_and_does_not_repeat_a_finished_one(tmp
     case = validate_case(data)
     open_run(case, tmp_path / "part", threads=1).run(max_steps=150)
     (tmp_path / "part" / "run_summary.json").unlink()  # killed: no summary written
+    before = (tmp_path / "part" / "run.log").read_text()
     summary = run_to_end(case, tmp_path / "part", threads=1)
+    assert (tmp_path / "part" / "run.log").read_text().startswith(before)  # continued
     whole = open_run(case, tmp_path / "whole", threads=1).run()
     assert summary["steps"] == whole.steps
     log = (tmp_path / "part" / "run.log").read_text()
