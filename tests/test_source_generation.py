@@ -225,53 +225,6 @@ def test_case1_source_zone_makes_the_stokes_wave():
     assert heights == pytest.approx([height] * 3, rel=0.06), heights
 
 
-@pytest.mark.slow
-def test_zone_driven_by_a_wave_model_run_reproduces_its_wave(tmp_path):
-    # The hybrid chain: the wave model (3 layers) carries H = 0.05 m, T = 1.2 s on d = 0.4 m
-    # (L = 1.96 m) and exports its layer kinematics over the zone; a source zone fed with
-    # them (`source = "run:DIR"`) makes the SPH wave. One wavelength past the zone the SPH
-    # height is within 5 % of the wave model's there and correlates >= 0.95 with it (the
-    # issue's criteria), at H/dp = 2 and L/Wsg = 2. Measured: 0.04865 m against the wave
-    # model's 0.04842 m (+0.5 %), correlation 0.999.
-    from hybridflume.analysis.zero_crossing import individual_waves
-    from hybridflume.coupling.records import EXPORT_FILE, LayeredRecord
-    from hybridflume.runs import open_run
-    from test_wave_generation_sph import run_gauges
-
-    height, period, depth, length = 0.05, 1.2, 0.4, 1.957
-    # L/Wsg = 2 and half a wavelength of damping behind the zone keep the tank short (CI).
-    x_c = 0.75 * length
-    edge = x_c + 0.25 * length
-    x_gauge = edge + length
-    start = period + x_gauge / 1.14 + 0.5 * period  # the wave model's ramp, travel at c_g
-    window = (start, start + 2 * period)
-    foreshore = {"solver": "wave_model", "numerics": {"tmax": window[1] + 0.1},
-                 "domain": {"bathymetry": [[0, -depth], [20, -depth]], "x_max": 20.0},
-                 "wave_model": {"dx": 0.02, "layers": 3, "sponge_width": 6.0,
-                                "breaking": False, "output_interval": 0.02,
-                                "incident": {"type": "regular", "height": height,
-                                             "period": period, "ramp_time": period},
-                                "export": {"x": [0.5, 6.0], "interval": 0.02}}}
-    open_run(validate_case(foreshore), tmp_path / "foreshore").run()
-    record = LayeredRecord.from_export(tmp_path / "foreshore" / EXPORT_FILE)
-    data = {"numerics": {"dp": height / 2, "tmax": window[1], "coefsound": 10.0},
-            "domain": {"bathymetry": [[0, -depth], [edge + 2.0 * length, -depth]],
-                       "x_max": edge + 2.0 * length},
-            "source_generation": [{"source": f"run:{tmp_path / 'foreshore'}", "x": x_c,
-                                   "width": 0.5 * length}],
-            "damping": [{"x0": edge + 1.25 * length, "length": 0.75 * length}],
-            "gauges": [{"name": "past", "kind": "elevation", "x": x_gauge}]}
-    t, series, _ = run_gauges(validate_case(data))
-    sel = (t >= window[0]) & (t <= window[1])
-    eta = series["past_eta"][sel]
-    source = record.eta(x_gauge, t[sel])
-    h_sph = np.mean(individual_waves(t[sel], eta)[0])
-    h_source = np.mean(individual_waves(t[sel], source)[0])
-    correlation = np.corrcoef(eta, source)[0, 1]
-    assert h_sph == pytest.approx(h_source, rel=0.05), (h_sph, h_source, correlation)
-    assert correlation >= 0.95, (h_sph, h_source, correlation)
-
-
 SWASH = Path(__file__).resolve().parents[1] / ".." / "shared" / "validation" / "swash_output" / \
     "swash701_case1_3layers"
 

@@ -25,7 +25,8 @@ console = Console()
 err_console = Console(stderr=True)
 app.add_typer(analyse_app, name="analyse")
 
-TEMPLATES = ("dike_flume", "dam_break", "wave_channel", "source_zone", "beach_flume")
+TEMPLATES = ("dike_flume", "dam_break", "wave_channel", "source_zone", "beach_flume",
+             "dike_foreshore_hybrid")
 
 
 def _refuse(case_path: Path, lines: list[str], what: str = "invalid case"):
@@ -71,6 +72,9 @@ def check(case_path: Annotated[Path, typer.Argument(metavar="CASE")]) -> None:
     case = _load(case_path)
     if case.solver == "wave_model":
         _check_wave_model(case, case_path)
+        return
+    if case.solver == "hybrid":
+        _check_hybrid(case, case_path)
         return
     from .io.rundir import available_cores
     from .sph.damping import damping_zones
@@ -170,6 +174,51 @@ def _check_wave_model(case, case_path: Path) -> None:
         with printed_warnings():
             check_regular_wave(s.incident.height, s.incident.period, float(depth[0]),
                                s.incident.order, setup.g)
+    for k, v in rows:
+        table.add_row(escape(k), escape(v))
+    console.print(table)
+
+
+def _check_hybrid(case, case_path: Path) -> None:
+    """The joint, each part's size and estimated cost, and an all-SPH run of the same flume at
+    the same dp for comparison (the measured split is in the run's run_summary.json)."""
+    from .case.budget import estimate, hybrid_estimate
+    from .coupling.hybrid import parts
+    from .io.rundir import available_cores
+    from .sph.speed_probe import PROBE_SECONDS, probe_ns_per_particle_step
+
+    joint, _, sph_case = parts(case)
+    _, wave, sph = hybrid_estimate(case)
+    all_sph = estimate(case.model_copy(update={"solver": "sph"}))
+    threads = case.numerics.threads or available_cores()
+    ns = probe_ns_per_particle_step(threads)
+    setup, ps = resolve(sph_case)
+    c = case.coupling
+    a, b = joint.zone
+    rows = [("coupling", f"{c.method} at x = {c.x:g} m (depth {float(setup.depth(c.x)):.4g} "
+             f"m), {'zone' if c.method == 'source' else 'recorded stretch'} {a:.4g} .. {b:.4g} "
+             f"m, driven by {c.source}"),
+            ("incident waves", f"T = {joint.period:.4g} s, L = {joint.wavelength:.4g} m at the "
+             f"coupling point; records every {joint.interval:.4g} s")]
+    if wave is not None:
+        layers = case.wave_model.layers
+        rows += [("wave model", f"x = {case.domain.x_min:g} .. {joint.wave_model_x_max:.4g} m "
+                  f"(sponge {joint.absorber:.4g} m beyond the zone): {wave.units / layers:,.0f}"
+                  f" cells x {layers} layers, {wave.steps:,.0f} steps, about "
+                  f"{_duration(wave.seconds)}")]
+    sph_seconds = sph.steps * len(ps.x) * ns * 1e-9
+    rows += [("SPH", f"x = {joint.sph_x_min:.4g} .. {case.domain.x_max:g} m: {ps.n_fluid:,} "
+              f"fluid + {ps.n_boundary:,} boundary particles at dp = {setup.dp:g} m, "
+              f"{sph.steps:,.0f} steps, about {_duration(sph_seconds)} on {threads} threads "
+              f"({ns:.0f} ns per particle-step measured now, {PROBE_SECONDS:g} s probe)"),
+             ("all-SPH instead", f"x = {case.domain.x_min:g} .. {case.domain.x_max:g} m at the "
+              f"same dp: about {all_sph.units:,.0f} particles, "
+              f"{_duration(all_sph.steps * all_sph.units * ns * 1e-9)}")]
+    hybrid_seconds = sph_seconds + (wave.seconds if wave is not None else 0.0)
+    rows.append(("cost split", f"the hybrid about {_duration(hybrid_seconds)}, "
+                 f"{all_sph.steps * all_sph.units * ns * 1e-9 / max(hybrid_seconds, 1e-9):.1f} "
+                 "times cheaper than all-SPH"))
+    table = Table(title=f"{case_path}: {case.title} (hybrid)", show_header=False)
     for k, v in rows:
         table.add_row(escape(k), escape(v))
     console.print(table)

@@ -14,12 +14,14 @@ import json
 from pathlib import Path
 
 from .case.schema import Case
+from .coupling.hybrid import HybridRun
 from .io.checkpoint import CHECKPOINT
 from .io.rundir import SUMMARY, SolverRun
 from .sph.run import SPHRun
 from .waves2dv.run import WaveModelRun
 
-RUNS: dict[str, type[SolverRun]] = {"sph": SPHRun, "wave_model": WaveModelRun}
+RUNS: dict[str, type[SolverRun]] = {"sph": SPHRun, "wave_model": WaveModelRun,
+                                    "hybrid": HybridRun}
 
 
 def open_run(case: Case, run_dir: str | Path, resume: bool = False, overwrite: bool = False,

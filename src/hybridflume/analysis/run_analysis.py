@@ -27,7 +27,7 @@ import xarray as xr
 
 from ..case.schema import Case, Dike, VerticalWall
 from ..case.setup import Setup, load_run_setup
-from ..io.rundir import GAUGES, load_run_case
+from ..io.rundir import GAUGES, SUMMARY, load_run_case, results_dir
 from ..sph.source_generation import generated_target
 from ..waves.dispersion import group_velocity_ratio, wavenumber
 from .forces import force_events
@@ -91,8 +91,9 @@ def default_start(case: Case, setup: Setup) -> float:
 def analyse_run(run_dir: str | Path, start: float | None = None, end: float | None = None,
                 reflection_gauges: list[str] | None = None, toe_gauge: str | None = None,
                 force_threshold: float | None = None) -> RunAnalysis:
-    """Analyse the run in run_dir over [start, end] (defaults: see the module docstring)."""
-    run_dir = Path(run_dir)
+    """Analyse the run in run_dir over [start, end] (defaults: see the module docstring); of a
+    hybrid run, its SPH part (the wave model's gauges are in its wave_model/ folder)."""
+    top, run_dir = Path(run_dir), results_dir(run_dir)
     case = load_run_case(run_dir)
     setup = load_run_setup(run_dir, case)
     with xr.open_dataset(run_dir / GAUGES) as ds:
@@ -129,7 +130,7 @@ def analyse_run(run_dir: str | Path, start: float | None = None, end: float | No
     runner.forces(force_threshold)
     runner.overtopping(toe_gauge)
     runner.runup(toe_gauge)
-    cost = run_dir / "run_summary.json"
+    cost = top / SUMMARY
     if cost.exists():
         summary["run_cost"] = json.loads(cost.read_text())
     return RunAnalysis(summary, spectra, runner.tables)

@@ -71,6 +71,8 @@ def estimate(case: Case) -> Estimate:
     """Particles or cells, memory, steps and seconds of a case (module docstring)."""
     from .setup import geometric_setup, sound_speed
 
+    if case.solver == "hybrid":
+        return hybrid_estimate(case)[0]
     n, d = case.numerics, case.domain
     setup = geometric_setup(case)
     depth = max(case.max_depth(), 1e-3)
@@ -91,6 +93,20 @@ def estimate(case: Case) -> Estimate:
     return Estimate(particles, "particles",
                     nodes * BYTES_PER_LATTICE_NODE + particles * BYTES_PER_PARTICLE, steps,
                     steps * particles * NS_PER_PARTICLE_STEP * 1e-9, "numerics.dp", dp, 2)
+
+
+def hybrid_estimate(case: Case) -> tuple[Estimate, Estimate | None, Estimate]:
+    """(the hybrid run, its wave model, its SPH part): the parts run one after the other, so
+    their times add and the larger memory counts."""
+    from ..coupling.hybrid import parts
+
+    _, wave_case, sph_case = parts(case)
+    sph = estimate(sph_case)
+    wave = estimate(wave_case) if wave_case is not None else None
+    seconds = sph.seconds + (wave.seconds if wave is not None else 0.0)
+    memory = max(sph.memory_bytes, wave.memory_bytes if wave is not None else 0.0)
+    return Estimate(sph.units, sph.unit, memory, sph.steps, seconds, sph.resolution,
+                    sph.spacing, sph.dimensions), wave, sph
 
 
 def budget_problems(case: Case, force: bool = False) -> list[str]:

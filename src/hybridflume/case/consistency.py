@@ -8,6 +8,8 @@ raised with the schema's own (`schema.validate_case`), before anything is built 
 - the bed under the tank top; gauges in the water column (not inside the bed, not above the
   top); a water region that overlaps the tank;
 - the wave model's grid: at least 8 cells, a sponge shorter than the flume;
+- a hybrid case: the joint fits the flume and both its parts (`coupling.hybrid.parts`) are
+  consistent cases;
 - waves the resolution can carry: a wavelength of at least 8 dp (SPH) or 8 dx (wave model),
   checked with the deep-water length g T^2 / (2 pi) (the shortest at any depth), so a period
   too short gets this line and no overflow of the dispersion relation;
@@ -37,9 +39,22 @@ def case_problems(case: Case) -> list[str]:
     problems += _wave_problems(case)
     if case.solver == "sph":
         problems += _solid_problems(case, setup) + _dtmin_problems(case, setup)
+    elif case.solver == "hybrid":
+        problems += _hybrid_problems(case)
     elif case.wave_model is not None:
         problems += _grid_problems(case)
     return problems
+
+
+def _hybrid_problems(case: Case) -> list[str]:
+    """The coupling's layout and the problems of the two cases it stands for."""
+    from ..coupling.hybrid import parts
+
+    try:
+        parts(case)
+    except ValueError as err:
+        return str(err).splitlines()
+    return []
 
 
 def _bed_problems(case: Case, setup) -> list[str]:

@@ -331,14 +331,21 @@ class Wavemaker(_WaveParameters):
     """A piston wavemaker in the SPH tank (seed appendix D section 3.1): a boundary body of the
     kernel's thickness whose face rests at x, moved with the paddle signal e(t)."""
 
-    type: Literal["regular", "irregular", "solitary", "series"]
+    type: Literal["regular", "irregular", "solitary", "series", "record"]
     x: float = Field(description="rest position of the piston face [m]")
     file: str | None = Field(None, description="series: file of (t [s], e [m]) rows")
+    source: str | None = Field(None, pattern=r"^(run|swash):.+", description="record: the "
+                               "piston moves with the depth-averaged velocity of a recorded "
+                               "wave ('run:DIR', a wave-model run with [wave_model.export], "
+                               "or 'swash:TABLE') at its face, AWAS taking the record's "
+                               "surface as target (Altomare et al. 2015)")
+    swash_input: str | None = Field(None, description="swash: the SWASH command file naming "
+                                    "the table; default INPUT beside it")
     awas: ActiveAbsorption | None = Field(
         None, description="active absorption: true (defaults) or a table of its settings")
     _section: ClassVar[str] = "wavemaker"
     _needs: ClassVar[dict] = {"regular": ("height", "period"), "irregular": ("hm0", "tp"),
-              "solitary": ("height",), "series": ("file",)}
+              "solitary": ("height",), "series": ("file",), "record": ("source",)}
 
     @field_validator("awas", mode="before")
     @classmethod
@@ -347,6 +354,16 @@ class Wavemaker(_WaveParameters):
         if isinstance(value, bool):
             return {} if value else None
         return value
+
+    @model_validator(mode="after")
+    def _check_record(self) -> Wavemaker:
+        problems = []
+        if self.source is not None and self.type != "record":
+            problems.append(f"wavemaker.source: only for type = 'record' (this one is "
+                            f"{self.type!r}); remove it or set type = 'record'")
+        if self.swash_input is not None and not (self.source or "").startswith("swash:"):
+            problems.append("wavemaker.swash_input: only for source = 'swash:...'")
+        return _raise_if(problems, self)
 
     @property
     def absorption(self) -> ActiveAbsorption | None:
@@ -436,6 +453,56 @@ class Damping(_Strict):
     z_max: float | None = Field(None, description="damp only below this z [m]")
 
 
+class Coupling(_Strict):
+    """The hybrid model (seed main report section 3, appendix A section V; DESIGN.md section
+    6): the wave model carries the waves over the foreshore from x_min to the coupling point,
+    SPH computes the flow from there to the structure. The wave model runs first over
+    [x_min, zone end + absorber] with the structures left out and an absorbing sponge beyond
+    the zone, so it yields the incident waves there (`coupling.hybrid`); SPH then runs over
+    [x - width/2 - damping_length, x_max] with the same bed, driven by that record."""
+
+    x: float = Field(description="coupling point [m]: the source zone's centre, or the "
+                     "piston face at rest")
+    method: Literal["source", "piston"] = Field(
+        "source", description="source: a relaxation zone fed with the wave model's eta, u_k "
+        "and w (seed appendix A eqs. 5-6); piston: a piston moved with its depth-averaged "
+        "velocity, AWAS absorbing against its surface (Altomare et al. 2015)")
+    source: str = Field("model", pattern=r"^(model|(run|swash):.+)$", description="what "
+                        "drives SPH: 'model' (the case's own wave model, run first), "
+                        "'run:DIR' (an existing wave-model run with [wave_model.export] "
+                        "over the zone) or 'swash:TABLE' (SWASH STAB table: WATL, VELK, VZ)")
+    swash_input: str | None = Field(None, description="swash: the SWASH command file naming "
+                                    "the table; default INPUT beside it")
+    width: float | None = Field(None, gt=0, description="source: the zone's width Wsg [m]; "
+                                "default one wavelength of the incident waves at x (L/Wsg = 1)")
+    damping_length: float | None = Field(
+        None, gt=0, description="source: the SPH water behind the zone, damped [m]; default "
+        "one wavelength. piston: the water behind the face, room for its stroke [m]; default "
+        "its largest excursion twice over (AWAS) plus the boundary's layers")
+    absorber_length: float | None = Field(
+        None, gt=0, description="the wave model's sponge beyond the zone [m]; default two "
+        "wavelengths (replaces wave_model.sponge_width in the coupled run)")
+    exchange_interval: float | None = Field(
+        None, gt=0, description="time between the wave model's records of the zone [s]; "
+        "default T/50 (linear interpolation in time then errs by 2e-3 of the amplitude)")
+    weighting: Literal["tanh", "ni_feng"] = Field("tanh", description="source: the zone's C")
+    alpha: float = Field(0.1, gt=0, lt=1, description="source: eq. 7 alpha")
+    beta: float = Field(5.0, gt=0, description="source: eq. 7 beta")
+    coefdt: float = Field(1000.0, ge=0, description="source: relaxation rate [1/s] (see "
+                          "[[source_generation]])")
+    vertical: bool = Field(True, description="source: relax w too (eq. 6)")
+    awas: ActiveAbsorption | None = Field(
+        ActiveAbsorption(), description="piston: active absorption (default on); false: the "
+        "piston only follows the record, and what the structure reflects comes back")
+
+    @field_validator("awas", mode="before")
+    @classmethod
+    def _awas_switch(cls, value):
+        if isinstance(value, bool):
+            return {} if value else None
+        return value
+
+
 class KinematicsExport(_Strict):
     """Layer kinematics written along a stretch of the flume, to drive an SPH zone."""
 
@@ -474,7 +541,9 @@ class Case(_Strict):
     """A whole case file."""
 
     title: str = "hybridflume case"
-    solver: Literal["sph", "wave_model"] = Field("sph", description="which model `run` runs")
+    solver: Literal["sph", "wave_model", "hybrid"] = Field(
+        "sph", description="which model `run` runs; hybrid: the wave model, then SPH driven "
+        "by it ([coupling])")
     numerics: Numerics
     output: Output = Field(default_factory=Output)
     domain: Domain
@@ -484,6 +553,7 @@ class Case(_Strict):
     wavemaker: Wavemaker | None = None
     damping: list[Damping] = Field(default_factory=list)
     source_generation: list[SourceGeneration] = Field(default_factory=list)
+    coupling: Coupling | None = None
 
     @model_validator(mode="after")
     def _check(self) -> Case:
@@ -515,9 +585,10 @@ class Case(_Strict):
         gnames = [g.name for g in self.gauges]
         for name in {n for n in gnames if gnames.count(n) > 1}:
             problems.append(f"gauges: the name '{name}' is used twice; names must be unique")
-        if self.solver == "sph" and self.numerics.dp is None:
-            problems.append("numerics.dp: Field required for solver = 'sph'; fix: add dp = "
-                            "(the particle spacing, e.g. H/10)")
+        if self.solver in ("sph", "hybrid") and self.numerics.dp is None:
+            problems.append(f"numerics.dp: Field required for solver = '{self.solver}'; fix: "
+                            "add dp = (the particle spacing, e.g. H/10)")
+        problems += self._coupling_problems()
         if self.solver == "wave_model":
             if self.wave_model is None:
                 problems.append("solver = 'wave_model' needs a [wave_model] section "
@@ -537,6 +608,44 @@ class Case(_Strict):
             problems.append(f"numerics.rhop_out_min/max = {n.rhop_out_min}/{n.rhop_out_max}: "
                             f"must bracket rho0 = {n.rho0}; set min below and max above it")
         return _raise_if(problems, self)
+
+    def _coupling_problems(self) -> list[str]:
+        c, d = self.coupling, self.domain
+        if self.solver != "hybrid":
+            return ["coupling: only for solver = 'hybrid'; set solver = 'hybrid' or remove "
+                    "[coupling]"] if c is not None else []
+        if c is None:
+            return ["solver = 'hybrid' needs a [coupling] section (at least its x, the "
+                    "coupling point); add it or set solver = 'sph'"]
+        problems = []
+        if not d.x_min < c.x < d.x_max:
+            problems.append(f"coupling.x = {c.x}: outside the flume {d.x_min}..{d.x_max}; "
+                            "put the coupling point inside it")
+        if self.wavemaker is not None or self.source_generation:
+            problems.append("solver = 'hybrid': the coupling generates SPH's waves; remove "
+                            "[wavemaker] and [[source_generation]]")
+        if d.water_region is not None:
+            problems.append("domain.water_region: not for solver = 'hybrid' (the water is "
+                            "the still water over the bed); remove it")
+        if c.source == "model" and self.wave_model is None:
+            problems.append("coupling.source = 'model' needs a [wave_model] section (dx, "
+                            "layers, incident) for the foreshore; add it, or drive SPH by a "
+                            "record (source = 'run:DIR' or 'swash:TABLE')")
+        elif c.source == "model" and self.wave_model.incident is None:
+            problems.append("coupling.source = 'model' needs [wave_model.incident], the waves "
+                            "entering at x_min; add it, or drive SPH by a record (source = "
+                            "'run:DIR' or 'swash:TABLE')")
+        elif c.source != "model" and c.width is None and c.method == "source":
+            problems.append("coupling.width: no default for a recorded source; set it (one "
+                            "wavelength of the recorded waves)")
+        if c.swash_input is not None and not c.source.startswith("swash:"):
+            problems.append("coupling.swash_input: only for source = 'swash:...'")
+        for s in self.structures:
+            if min(p[0] for p in structure_outline_x(s)) <= c.x:
+                problems.append(f"structures '{s.name}' starts seaward of coupling.x = {c.x}: "
+                                "the structures stand in the SPH part, shoreward of the "
+                                "coupling zone; move the coupling point seaward")
+        return problems
 
     def _generation_problems(self) -> list[str]:
         d, w = self.domain, self.wavemaker
@@ -592,6 +701,15 @@ class Case(_Strict):
         """Deepest still-water depth over the tank [m]."""
         zb = min(p[1] for p in self.domain.bathymetry)
         return self.domain.still_water_level - zb
+
+
+def structure_outline_x(s) -> list[Point]:
+    """Points whose x bound the structure's extent along the flume."""
+    if isinstance(s, PolygonStructure):
+        return s.points
+    if isinstance(s, VerticalWall):
+        return [(s.x, s.crest), (s.x + s.thickness, s.crest)]
+    return [(s.toe_x, s.crest)]
 
 
 def polygon_problems(field: str, points: list[Point]) -> list[str]:
@@ -732,21 +850,23 @@ def load_case(path: str | Path) -> Case:
         raise CaseError(f"{path} is a folder; give the case file (.toml) in it") from None
     except tomllib.TOMLDecodeError as err:
         raise CaseError(f"{path}: not valid TOML ({err}); fix the syntax there") from None
-    # A paddle series file is named relative to the case file; the run keeps its full path.
-    series = data.get("wavemaker", {}).get("file") if isinstance(data.get("wavemaker"), dict) \
-        else None
-    if isinstance(series, str) and not Path(series).is_absolute():
-        data["wavemaker"]["file"] = str((path.parent / series).resolve())
-    # So are the records that drive source zones.
-    for sg in data.get("source_generation", []) if isinstance(
-            data.get("source_generation"), list) else []:
-        if not isinstance(sg, dict):
-            continue
-        source = sg.get("source")
-        if isinstance(source, str) and ":" in source:
-            kind, _, where = source.partition(":")
-            if where and not Path(where).is_absolute():
-                sg["source"] = f"{kind}:{(path.parent / where).resolve()}"
-        if isinstance(sg.get("swash_input"), str) and not Path(sg["swash_input"]).is_absolute():
-            sg["swash_input"] = str((path.parent / sg["swash_input"]).resolve())
+    # A paddle series file and the records that drive a piston, a source zone or the coupling
+    # are named relative to the case file; the run keeps their full paths.
+    sections = [data.get("wavemaker"), data.get("coupling")]
+    if isinstance(data.get("source_generation"), list):
+        sections += data["source_generation"]
+    for section in sections:
+        if isinstance(section, dict):
+            _resolve_paths(section, path.parent)
     return validate_case(data)
+
+
+def _resolve_paths(section: dict, folder: Path) -> None:
+    for key in ("file", "swash_input"):
+        if isinstance(section.get(key), str) and not Path(section[key]).is_absolute():
+            section[key] = str((folder / section[key]).resolve())
+    source = section.get("source")
+    if isinstance(source, str) and ":" in source:
+        kind, _, where = source.partition(":")
+        if where and not Path(where).is_absolute():
+            section["source"] = f"{kind}:{(folder / where).resolve()}"

@@ -145,11 +145,13 @@ def with_water_depth(setup: Setup, case: Case, d_max: float) -> Setup:
 
 
 def resolve(case: Case):
-    """(Setup, ParticleSet) of an SPH case, (Setup, None) of a wave-model case: the particle
-    lattice, or the wave model's grid, gives d_max."""
+    """(Setup, ParticleSet) of an SPH case, (Setup, None) of a wave-model case (the particle
+    lattice, or the wave model's grid, gives d_max) or of a hybrid case (the geometric part)."""
     from .geometry import build_particles, wave_model_grid
 
     setup = geometric_setup(case)
+    if case.solver == "hybrid":
+        return setup, None  # bed and tank only: its two parts resolve their own
     if case.solver == "wave_model":
         return with_water_depth(setup, case, float(np.max(wave_model_grid(case, setup)[1]))), None
     particles = build_particles(case, setup)

@@ -165,3 +165,25 @@ def interpolation_bound(k: float, omega: float, dx: float, dt: float, depth: flo
     vertical = max(kd**layers / (math.factorial(layers) * 2 ** (layers - 1)),
                    (kd / layers) ** 2 / 8)
     return horizontal, horizontal + vertical
+
+
+def read_record(source: str, setup, swash_input: str | None = None,
+                section: str = "source_generation") -> LayeredRecord:
+    """The record of `source = 'run:DIR'` or `'swash:TABLE'` (the key of `section` in the
+    case) as kinematics; a SWASH record stands on the set-up's still-water depth at its points
+    (SWASH's tables do not carry it)."""
+    kind, _, where = source.partition(":")
+    path = Path(where)
+    if kind == "run":
+        export = path / EXPORT_FILE
+        if not export.is_file():
+            raise ValueError(f"{section}.source = {source!r}: no {EXPORT_FILE} in {path}; run "
+                             "the wave model with a [wave_model.export] over the zone first")
+        return LayeredRecord.from_export(export)
+    command = Path(swash_input) if swash_input is not None else path.parent / "INPUT"
+    if not path.is_file() or not command.is_file():
+        missing = path if not path.is_file() else command
+        raise ValueError(f"{section}.source = {source!r}: {missing} not found; give the SWASH "
+                         "table and its command file (swash_input, default INPUT beside the "
+                         "table)")
+    return LayeredRecord.from_swash(command, path, setup.depth)

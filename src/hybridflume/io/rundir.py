@@ -87,6 +87,21 @@ def prepare_run_dir(case: Case, run_dir: Path, overwrite: bool = False) -> Path:
     return run_dir
 
 
+# A hybrid run (`coupling.hybrid`) holds its two runs in these folders.
+HYBRID_WAVE_MODEL = "wave_model"
+HYBRID_SPH = "sph"
+
+
+def results_dir(run_dir: str | Path) -> Path:
+    """Where a run's gauges and snapshots are: the run directory itself, or a hybrid run's SPH
+    part (its structure, forces and overtopping)."""
+    run_dir = Path(run_dir)
+    part = run_dir / HYBRID_SPH
+    if not (run_dir / GAUGES).exists() and (part / RESOLVED_CASE).exists():
+        return part
+    return run_dir
+
+
 def load_run_case(run_dir: Path) -> Case:
     """The resolved case of an existing run directory (to resume it)."""
     resolved = Path(run_dir) / RESOLVED_CASE

@@ -13,6 +13,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 from matplotlib.animation import FFMpegWriter, PillowWriter  # noqa: E402
 
+from ..io.rundir import results_dir  # noqa: E402
 from ..io.vtk import read_vtp  # noqa: E402
 from .html import snapshot_list  # noqa: E402
 
@@ -32,7 +33,7 @@ def write_animation(run_dir: str | Path, out: str | Path | None = None,
     if field not in FIELDS:
         raise ValueError(f"field {field!r}: use one of {FIELDS}")
     run_dir = Path(run_dir)
-    snaps = snapshot_list(run_dir)
+    snaps = snapshot_list(results_dir(run_dir))
     if len(snaps) < 2:
         raise ValueError(f"{run_dir} has {len(snaps)} snapshot(s); an animation needs two or "
                          "more (lower output.snapshot_interval or run longer)")

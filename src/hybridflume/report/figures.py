@@ -156,6 +156,45 @@ def gauge_series(case: Case, gauges: xr.Dataset, window: tuple[float, float], ta
     return fig
 
 
+def joint_gauges(hybrid: Case, runs: dict):
+    """A hybrid run's elevation gauges from both models (runs: part name -> (case, gauges)),
+    over the flume's profile with both domains and the coupling point marked."""
+    names = sorted({g.name for case, ds in runs.values() for g in case.gauges
+                    if g.kind == "elevation" and f"{g.name}_eta" in ds},
+                   key=lambda n: next(g.x for g in hybrid.gauges if g.name == n))
+    fig, axes = plt.subplots(len(names) + 1, 1, figsize=(WIDTH, 1.6 * len(names) + 2.4),
+                             squeeze=False)
+    ax = axes[0, 0]
+    d = hybrid.domain
+    bx, bz = np.asarray(hybrid.domain.bathymetry, dtype=float).T
+    x = np.linspace(d.x_min, d.x_max, 600)
+    ax.fill_between(x, min(bz) - 0.05, np.interp(x, bx, bz), color="0.55")
+    ax.axhline(d.still_water_level, color="tab:blue", lw=0.8)
+    styles = {"wave_model": ("wave model", "tab:green"), "sph": ("SPH", "tab:purple")}
+    for part, (case, _) in runs.items():
+        label, color = styles[part]
+        ax.axvspan(case.domain.x_min, case.domain.x_max, color=color, alpha=0.12, label=label)
+    ax.axvline(hybrid.coupling.x, color="k", ls="--", lw=1, label="coupling point")
+    for g in hybrid.gauges:
+        if g.name in names:
+            ax.axvline(g.x, color="tab:red", lw=0.6)
+            ax.text(g.x, d.still_water_level, g.name, fontsize=7, rotation=90, va="bottom")
+    ax.set(xlim=(d.x_min, d.x_max), ylabel="z [m]", xlabel="x [m]")
+    ax.legend(fontsize=7, loc="lower left")
+    for ax, name in zip(axes[1:, 0], names, strict=True):
+        for part, (_, ds) in runs.items():
+            if f"{name}_eta" in ds:
+                label, color = styles[part]
+                ax.plot(ds["time"].values, ds[f"{name}_eta"].values, lw=0.9, color=color,
+                        label=label)
+        ax.set_ylabel(f"{name} eta [m]")
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=7, loc="upper left")
+    axes[-1, 0].set_xlabel("t [s]")
+    fig.tight_layout()
+    return fig
+
+
 def spectra(spectra_ds: xr.Dataset, case: Case):
     """The gauges' spectra, with the target spectrum of an irregular generator."""
     fig, ax = plt.subplots(figsize=(WIDTH, 3.0))

@@ -21,7 +21,15 @@ import xarray as xr
 
 from ..analysis.run_analysis import analyse_run
 from ..case.setup import load_run_setup
-from ..io.rundir import GAUGES, SERIES, load_run_case
+from ..io.rundir import (
+    GAUGES,
+    HYBRID_SPH,
+    HYBRID_WAVE_MODEL,
+    SERIES,
+    SUMMARY,
+    load_run_case,
+    results_dir,
+)
 from ..io.vtk import read_vtp
 from ..sph.wavemaker import make_paddle
 from . import figures
@@ -78,8 +86,9 @@ def snapshot_list(run_dir: Path) -> list[tuple[float, Path]]:
 
 
 def write_report(run_dir: str | Path, out: str | Path | None = None) -> Path:
-    """Write the report of the run in run_dir (default RUN_DIR/report.html); returns its path."""
-    run_dir = Path(run_dir)
+    """Write the report of the run in run_dir (default RUN_DIR/report.html); returns its path.
+    Of a hybrid run: both models' gauges on one figure with the joint, then its SPH part."""
+    top, run_dir = Path(run_dir), results_dir(run_dir)
     case = load_run_case(run_dir)
     setup = load_run_setup(run_dir, case)
     result = analyse_run(run_dir)
@@ -91,6 +100,9 @@ def write_report(run_dir: str | Path, out: str | Path | None = None) -> Path:
              f"<p>run directory <code>{html.escape(str(run_dir.resolve()))}</code>, solver "
              f"{case.solver}, simulated {t_end:.3f} s of {case.numerics.tmax:g} s; analysis "
              f"window {s['window'][0]:.2f} .. {s['window'][1]:.2f} s.</p>"]
+    if run_dir != top:
+        parts[0] = f"<h1>{html.escape(load_run_case(top).title)}</h1>"
+        parts.append(_hybrid_section(top))
 
     parts.append("<h2>Case</h2>" + _case_table(case, setup)
                  + _img(figures.geometry_sketch(case, setup), "geometry"))
@@ -161,9 +173,34 @@ def write_report(run_dir: str | Path, out: str | Path | None = None) -> Path:
     page = ("<!DOCTYPE html><html><head><meta charset=\"utf-8\"><title>"
             f"{html.escape(case.title)} - hybridflume report</title>{_STYLE}</head><body>"
             + "\n".join(parts) + _CHECK + "</body></html>\n")
-    out = Path(out) if out is not None else run_dir / "report.html"
+    out = Path(out) if out is not None else top / "report.html"
     out.write_text(page)
     return out
+
+
+def _hybrid_section(top: Path) -> str:
+    """The joint of a hybrid run: where the models meet, their gauges on one figure, the cost
+    of each part."""
+    hybrid = load_run_case(top)
+    runs = {}
+    for name in (HYBRID_WAVE_MODEL, HYBRID_SPH):
+        if (top / name / GAUGES).exists():
+            with xr.open_dataset(top / name / GAUGES) as ds:
+                runs[name] = (load_run_case(top / name), ds.load())
+    c = hybrid.coupling
+    text = (f"<h2>Hybrid: wave model and SPH</h2><p>{c.method} coupling at x = {c.x:g} m, "
+            f"driven by {html.escape(c.source)}; the wave model runs with an absorbing end "
+            "beyond the zone (incident waves), SPH from behind the zone to the structure. "
+            "Gauges in both domains show the joint.</p>")
+    cost = top / SUMMARY
+    if cost.exists():
+        d = json.loads(cost.read_text())["details"]
+        w = d.get("wave_model") or {}
+        rows = [["wave model", w.get("work_units", "-"), w.get("steps", "-"),
+                 w.get("wall_seconds", "-")],
+                ["SPH", "-", d["sph"]["steps"], d["sph"]["wall_seconds"]]]
+        text += _table(rows, ["part", "cell-layers", "steps", "wall [s]"])
+    return text + _img(figures.joint_gauges(hybrid, runs), "both models' gauges")
 
 
 def _case_table(case, setup) -> str:

@@ -25,13 +25,12 @@ mass flux M shoreward; with return_flow the zone adds the depth-uniform return c
 from __future__ import annotations
 
 from dataclasses import dataclass
-from pathlib import Path
 
 import numpy as np
 
 from ..case.schema import Case, SourceGeneration
 from ..case.setup import Setup
-from ..coupling.records import EXPORT_FILE, LayeredRecord
+from ..coupling.records import LayeredRecord, read_record
 from ..waves.dispersion import wavelength
 from ..waves.kinematics import StreamFunctionKinematics, irregular_kinematics, stokes_kinematics
 from ..waves.paddle import ramp
@@ -80,32 +79,11 @@ def zone_width(sg: SourceGeneration, setup: Setup) -> float:
     return wavelength(sg.wave_period, float(setup.depth(sg.x)), setup.g)
 
 
-def read_source(source: str, setup: Setup, swash_input: str | None = None) -> LayeredRecord:
-    """The record of `source = 'run:DIR'` or `'swash:TABLE'` as kinematics; the SWASH record
-    stands on the SPH tank's still-water depth at its points (its tables do not carry it)."""
-    kind, _, where = source.partition(":")
-    path = Path(where)
-    if kind == "run":
-        export = path / EXPORT_FILE
-        if not export.is_file():
-            raise ValueError(f"source_generation.source = {source!r}: no {EXPORT_FILE} in "
-                             f"{path}; run the wave model with a [wave_model.export] over the "
-                             "zone first")
-        return LayeredRecord.from_export(export)
-    command = Path(swash_input) if swash_input is not None else path.parent / "INPUT"
-    if not path.is_file() or not command.is_file():
-        missing = path if not path.is_file() else command
-        raise ValueError(f"source_generation.source = {source!r}: {missing} not found; give "
-                         "the SWASH table and its command file (swash_input, default INPUT "
-                         "beside the table)")
-    return LayeredRecord.from_swash(command, path, setup.depth)
-
-
 def target_kinematics(sg: SourceGeneration, setup: Setup, tmax: float):
     """The zone's target through the kinematics interface; theory waves stand on the depth at
     the zone's centre with their crest there at t = 0."""
     if sg.source is not None:
-        return read_source(sg.source, setup, sg.swash_input)
+        return read_record(sg.source, setup, sg.swash_input, "source_generation")
     depth, g = float(setup.depth(sg.x)), setup.g
     if sg.type == "regular":
         return stokes_kinematics(sg.height, sg.period, depth, sg.order, x0=sg.x,

@@ -15,6 +15,8 @@ import numpy as np
 
 from ..case.schema import Case
 from ..case.setup import Setup
+from ..coupling.piston import RecordPaddle
+from ..coupling.records import read_record
 from ..waves.dispersion import wavelength
 from ..waves.kinematics import (
     HarmonicKinematics,
@@ -57,6 +59,9 @@ def make_paddle(case: Case, setup: Setup):
         paddle = SolitaryPaddle(w.height, depth, g)
         t = np.linspace(0.0, paddle.duration, SOLITARY_SAMPLES)
         return SeriesPaddle(t, paddle.displacement(t))
+    if w.type == "record":
+        return RecordPaddle(read_record(w.source, setup, w.swash_input, "wavemaker"),
+                            setup.piston_x)
     try:
         return SeriesPaddle.from_file(Path(w.file))
     except OSError as err:
@@ -68,11 +73,13 @@ def target_kinematics(case: Case, setup: Setup) -> HarmonicKinematics | None:
     """The wave the wavemaker is to make, from its face at rest, on the paddle's depth: Stokes
     2nd order for a regular wave (the piston velocity ~ cos(w t) puts its crest at the face at
     t = 0), the linear components plus, at order 2, their bound long wave for an irregular sea,
-    the linear wave of its own path for a series (Biesel's transfer per Fourier component);
-    None for a solitary paddle."""
+    the linear wave of its own path for a series (Biesel's transfer per Fourier component),
+    the record itself for a record (`coupling.piston`); None for a solitary paddle."""
     w = case.wavemaker
     if w is None or w.type == "solitary":
         return None
+    if w.type == "record":
+        return read_record(w.source, setup, w.swash_input, "wavemaker")
     if w.type == "series":
         return paddle_series_kinematics(make_paddle(case, setup), setup.paddle_depth,
                                         x0=setup.piston_x, g=setup.g)
@@ -91,7 +98,7 @@ def absorbing_paddle(case: Case, setup: Setup, particles, paddle, excursion):
 
     a = case.wavemaker.absorption
     target = target_kinematics(case, setup)
-    period = generation_period(case, setup, target)
+    period = generation_period(case, setup, target, paddle)
     return AbsorbingPaddle(
         paddle, target.eta, ElevationProbe(setup, particles.box[3]),
         setup.piston_x, setup.paddle_depth, setup.g,
@@ -102,13 +109,16 @@ def absorbing_paddle(case: Case, setup: Setup, particles, paddle, excursion):
         a.drift_time if a.drift_time is not None else 5.0 * period, a.delay)
 
 
-def generation_period(case: Case, setup: Setup, target: HarmonicKinematics | None = None
-                      ) -> float:
+def generation_period(case: Case, setup: Setup, target: HarmonicKinematics | None = None,
+                      paddle=None) -> float:
     """T or Tp of the wavemaker, or for a series the period of its wave's largest component
-    [s] (from `target` when the caller has built it): the time scale of the AWAS defaults."""
+    [s] (from `target` when the caller has built it), for a record that of the velocity at
+    the face: the time scale of the AWAS defaults."""
     w = case.wavemaker
     if w.period or w.tp:
         return w.period or w.tp
+    if w.type == "record":
+        return (paddle if paddle is not None else make_paddle(case, setup)).peak_period()
     target = target if target is not None else target_kinematics(case, setup)
     return float(2 * np.pi / target.omega[np.argmax(target.eta_amp)])
 

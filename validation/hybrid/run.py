@@ -1,0 +1,198 @@
+"""Run and analyse the hybrid model's validation (one case, two models: `coupling.hybrid`);
+the numbers go into README.md. Each run is a hybridflume run directory under runs/ (resumed
+when killed); a finished one is not rerun.
+
+    python validation/hybrid/run.py propagation case1 --method source|piston --dp 0.04
+    python validation/hybrid/run.py wall case1 --method source|piston [--no-awas] --dp 0.04
+    python validation/hybrid/run.py swash case1 --dp 0.04
+
+propagation: a flat flume, the wave model from x = 0 to the coupling point 2 L out, SPH from
+there (the zone one wavelength wide, or the piston) to a damping zone; the SPH elevation 0.5 L
+and 1 L past the zone's shoreward end against the wave model run alone over the same flume
+(with a sponge where SPH has its damping zone): mean height and correlation over three periods
+once the wave is developed there.
+wall: no damping at SPH's end but the tank's end wall 2.5 L from the coupling point (seed
+appendix A section IV, Fig. 8), 22 gauges over the last L/2; the wave heights once the wall's
+reflection covers them (reflected) and once what the zone or the piston sent back again covers
+them (re-reflected), and their ratio H_re-re / H_re (section V.F: 1 for no re-reflection).
+swash: driven by SWASH 7.01's own Case 1 run (`../shared/validation/swash_output/
+swash701_case1_3layers`, kinematics on x = 2..10 m), SPH 1 L past the zone at x = 12 m against
+SWASH's elevation there.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from pathlib import Path
+
+import numpy as np
+import xarray as xr
+
+from hybridflume.case.schema import validate_case
+from hybridflume.runs import run_to_end
+
+HERE = Path(__file__).parent
+sys.path.insert(0, str(HERE.parent / "source_generation"))
+from cases import CONDITIONS, SWASH_CASE1, Condition  # noqa: E402
+from run import mean_height, read_swash_gauges  # noqa: E402
+
+WAVE_MODEL = {"dx": 0.02, "layers": 3, "breaking": False, "output_interval": 0.02}
+NUMERICS = {"coefsound": 10.0}
+OUTPUT = {"gauge_interval": 0.02, "snapshot_interval": 100.0, "checkpoint_every": 20000}
+
+
+def incident(c: Condition) -> dict:
+    return {"type": "regular", "height": c.height, "period": c.period, "order": 2,
+            "ramp_time": c.ramp}
+
+
+def propagation(c: Condition, dp: float, method: str) -> tuple[dict, dict, dict]:
+    """(hybrid case, the wave model alone over the same flume, windows and gauges)."""
+    L = c.length
+    x_c = 2.0 * L
+    edge = x_c + 0.5 * L
+    gauges = [edge + 0.5 * L, edge + L]
+    x_damp = edge + 2.0 * L
+    x_max = x_damp + L
+    start = c.ramp + gauges[-1] / c.group_velocity + c.period
+    window = (start, start + 3 * c.period)
+    domain = {"bathymetry": [[0.0, -c.depth], [x_max, -c.depth]], "x_max": x_max}
+    named = [{"name": f"g{i + 1}", "kind": "elevation", "x": round(x, 4)}
+             for i, x in enumerate(gauges)]
+    hybrid = {"title": f"hybrid propagation {c.name} {method} dp {dp}", "solver": "hybrid",
+              "numerics": {"dp": dp, "tmax": window[1], **NUMERICS}, "output": OUTPUT,
+              "domain": domain, "wave_model": {**WAVE_MODEL, "incident": incident(c)},
+              "coupling": {"x": x_c, "method": method, "width": L},
+              "damping": [{"x0": x_damp, "length": L}], "gauges": named}
+    alone = {"title": f"wave model alone {c.name}", "solver": "wave_model",
+             "numerics": {"tmax": window[1]}, "domain": domain, "gauges": named,
+             "wave_model": {**WAVE_MODEL, "sponge_width": L, "incident": incident(c)}}
+    return hybrid, alone, {"window": window, "gauges": gauges}
+
+
+def wall(c: Condition, dp: float, method: str, awas: bool) -> tuple[dict, dict]:
+    """(hybrid case, windows and gauges) of the highly reflective flume: the windows of
+    `validation/source_generation` (from the coupling point) shifted by the waves' travel
+    from the wave model's boundary."""
+    L = c.length
+    x_c = 2.0 * L
+    distance = 2.5 * L
+    x_wall = x_c + distance
+    gauges = [x_wall - L / 2 + i * (L / 2 - 2 * dp) / 21 for i in range(22)]
+    cg = c.group_velocity
+    shift = x_c / cg
+    reflected = (shift + c.ramp + (distance + L / 2) / cg, shift + (3 * distance - L / 2) / cg)
+    start = shift + c.ramp + (3 * distance + L / 2) / cg
+    rereflected = (start, start + 3 * c.period)
+    coupling = {"x": x_c, "method": method, "width": L}
+    if method == "piston":
+        coupling["awas"] = awas
+    hybrid = {"title": f"hybrid wall {c.name} {method} dp {dp}", "solver": "hybrid",
+              "numerics": {"dp": dp, "tmax": rereflected[1], **NUMERICS}, "output": OUTPUT,
+              "domain": {"bathymetry": [[0.0, -c.depth], [x_wall, -c.depth]],
+                         "x_max": x_wall},
+              "wave_model": {**WAVE_MODEL, "incident": incident(c)}, "coupling": coupling,
+              "gauges": [{"name": f"w{i:02d}", "kind": "elevation", "x": round(x, 4)}
+                         for i, x in enumerate(gauges)]}
+    return hybrid, {"reflected": reflected, "rereflected": rereflected, "gauges": gauges}
+
+
+def swash(dp: float) -> tuple[dict, dict]:
+    """The hybrid driven by SWASH's Case 1 record: SWASH's flume coordinates, the zone
+    4.90..8.45 m (one wavelength, its shoreward end 1 L before x = 12 m), SPH's damping behind
+    it down to x = 2 m (where SWASH's record starts) and from 13.8 m."""
+    c = CONDITIONS["case1"]
+    L = c.length
+    x_c = 12.0 - 1.5 * L
+    window = (12.0, 19.6)
+    return {"title": f"hybrid driven by SWASH 7.01 dp {dp}", "solver": "hybrid",
+            "numerics": {"dp": dp, "tmax": window[1], **NUMERICS}, "output": OUTPUT,
+            "domain": {"bathymetry": [[0.0, -c.depth], [13.8 + L, -c.depth]],
+                       "x_max": 13.8 + L},
+            "coupling": {"x": x_c, "width": L, "damping_length": x_c - 0.5 * L - 2.0,
+                         "source": f"swash:{SWASH_CASE1 / 'zone_velk_vz.tbl'}",
+                         "swash_input": str(SWASH_CASE1 / "INPUT")},
+            "damping": [{"x0": 13.8, "length": L}],
+            "gauges": [{"name": "g10", "kind": "elevation", "x": 10.0},
+                       {"name": "g12", "kind": "elevation", "x": 12.0}]}, {"window": window}
+
+
+def run(data: dict, name: str, threads: int | None) -> tuple[dict, Path]:
+    run_dir = HERE / "runs" / name
+    return run_to_end(validate_case(data), run_dir, threads), run_dir
+
+
+def gauges_of(run_dir: Path) -> xr.Dataset:
+    part = run_dir / "sph" if (run_dir / "sph").is_dir() else run_dir
+    with xr.open_dataset(part / "gauges.nc") as ds:
+        return ds.load()
+
+
+def against(ds: xr.Dataset, ref: xr.Dataset, names: list[str], window) -> dict:
+    """Mean height and correlation of each SPH gauge against the reference's same gauge."""
+    t, tr = ds["time"].values, ref["time"].values
+    grid = np.arange(window[0], window[1], 0.02)
+    out = {}
+    for g in names:
+        eta = np.interp(grid, t, ds[g].values)
+        own = np.interp(grid, tr, ref[g].values)
+        h, h_ref = mean_height(grid, eta, window), mean_height(grid, own, window)
+        out[g] = {"H_sph": h, "H_reference": h_ref, "error_percent": 100 * (h / h_ref - 1),
+                  "correlation": float(np.corrcoef(eta, own)[0, 1])}
+    return out
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser()
+    ap.add_argument("kind", choices=["propagation", "wall", "swash"])
+    ap.add_argument("condition", choices=sorted(CONDITIONS))
+    ap.add_argument("--method", choices=["source", "piston"], default="source")
+    ap.add_argument("--no-awas", action="store_true")
+    ap.add_argument("--dp", type=float, default=0.04)
+    ap.add_argument("--threads", type=int, default=None)
+    a = ap.parse_args()
+    c = CONDITIONS[a.condition]
+    name = f"{a.kind}_{c.name}_{a.method}_dp{a.dp:g}" + ("_noawas" if a.no_awas else "")
+    if a.kind == "swash":
+        name = f"swash_dp{a.dp:g}"
+    out = {"name": name, "dp": a.dp, "H/dp": c.height / a.dp}
+    if a.kind == "propagation":
+        data, alone, info = propagation(c, a.dp, a.method)
+        summary, run_dir = run(data, name, a.threads)
+        run(alone, f"alone_{c.name}", a.threads)
+        ds = gauges_of(run_dir)
+        out["gauges"] = against(ds, gauges_of(HERE / "runs" / f"alone_{c.name}"),
+                                ["g1_eta", "g2_eta"], info["window"])
+        out["window"] = info["window"]
+    elif a.kind == "swash":
+        data, info = swash(a.dp)
+        summary, run_dir = run(data, name, a.threads)
+        ds = gauges_of(run_dir)
+        out["gauges"] = against(ds, read_swash_gauges(), ["g10_eta", "g12_eta"], info["window"])
+    else:
+        data, info = wall(c, a.dp, a.method, not a.no_awas)
+        summary, run_dir = run(data, name, a.threads)
+        ds = gauges_of(run_dir)
+        t = ds["time"].values
+        names = [v for v in ds.data_vars if v.startswith("w") and v.endswith("_eta")]
+        hr = np.array([mean_height(t, ds[g].values, info["reflected"]) for g in names])
+        hrr = np.array([mean_height(t, ds[g].values, info["rereflected"]) for g in names])
+        out.update(windows=[info["reflected"], info["rereflected"]],
+                   normalised_reflected=(hr / (2 * c.height)).round(3).tolist(),
+                   normalised_rereflected=(hrr / (2 * c.height)).round(3).tolist(),
+                   ratio=(hrr / hr).round(3).tolist(), ratio_mean=float(np.mean(hrr / hr)),
+                   envelope_ratio=float(hrr.max() / hr.max()))
+    d = summary["details"]
+    out.update(wall_seconds=summary["wall_seconds"], sph_steps=summary["steps"],
+               sph_particles=summary["work_units"],
+               sph_fluid_particles=d["sph"]["fluid_particles"],
+               wave_model_wall_seconds=(d["wave_model"] or {}).get("wall_seconds"))
+    (HERE / "results").mkdir(exist_ok=True)
+    (HERE / "results" / f"{name}.json").write_text(json.dumps(out, indent=1))
+    print(json.dumps(out, indent=1))
+
+
+if __name__ == "__main__":
+    main()
