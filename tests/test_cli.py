@@ -37,6 +37,23 @@ def test_every_template_is_a_valid_case(tmp_path, monkeypatch):
         assert runner.invoke(app, ["check", f"{name}.toml"]).exit_code == 0
 
 
+def test_hybrid_template_checks_its_cost_split_and_runs_both_parts(tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    runner.invoke(app, ["init", "hy", "--template", "dike_foreshore_hybrid"])
+    result = runner.invoke(app, ["check", "hy.toml"])
+    assert result.exit_code == 0, result.output
+    for words in ("coupling", "wave model", "all-SPH instead", "times cheaper"):
+        assert words in result.output
+    text = (tmp_path / "hy.toml").read_text().replace("tmax = 60.0", "tmax = 0.02")
+    (tmp_path / "short.toml").write_text(text)
+    result = runner.invoke(app, ["run", "short.toml", "-o", "out", "--quiet"])
+    assert result.exit_code == 0, result.output
+    assert "of the wall time the wave model" in result.output
+    for part in ("wave_model", "sph"):
+        assert (tmp_path / "out" / part / "gauges.nc").exists()
+    assert (tmp_path / "out" / "wave_model" / "kinematics.nc").exists()
+
+
 def test_invalid_case_exits_2_with_the_field(tmp_path):
     bad = tmp_path / "bad.toml"
     bad.write_text("[numerics]\ndp = 0\ntmax = 1\n[domain]\nbathymetry = [[0, -1], [2, -1]]\n"

@@ -211,3 +211,28 @@ def test_hybrid_run_reproduces_the_wave_model_past_the_zone_and_resumes(tmp_path
             assert correlation >= 0.95, (i, h_sph, h_own, correlation)
     page = write_report(run_dir).read_text()
     assert "Hybrid: wave model and SPH" in page and "both models&#x27; gauges" in page
+
+
+def test_hybrid_piston_follows_the_wave_model_s_depth_averaged_velocity(tmp_path):
+    # method = "piston" with AWAS off: the SPH piston's recorded path is the wave model's
+    # depth-averaged velocity at the face integrated (`coupling.piston`), to round-off. A long
+    # wave (T = 4 s on d = 0.8 m, c = 2.6 m/s) reaches the face within the short run.
+    from hybridflume.coupling.records import EXPORT_FILE
+    from hybridflume.io.rundir import GAUGES
+    from hybridflume.runs import open_run
+
+    data = {"solver": "hybrid", "numerics": {"dp": 0.05, "tmax": 2.5, "coefsound": 10.0},
+            "output": {"snapshot_interval": 10.0, "gauge_interval": 0.02},
+            "domain": {"bathymetry": [[0.0, -0.8], [8.0, -0.8]], "x_max": 8.0},
+            "wave_model": {"dx": 0.05, "layers": 2,
+                           "incident": {"type": "regular", "height": 0.08, "period": 4.0,
+                                        "ramp_time": 1.0}},
+            "coupling": {"x": 3.0, "method": "piston", "width": 1.0, "awas": False}}
+    run_dir = tmp_path / "piston"
+    open_run(validate_case(data), run_dir).run()
+    record = LayeredRecord.from_export(run_dir / "wave_model" / EXPORT_FILE)
+    with xr.open_dataset(run_dir / "sph" / GAUGES) as ds:
+        t, dx = ds["time"].values, ds["wavemaker_dx"].values
+    expected = RecordPaddle(record, 3.0).displacement(t)
+    assert np.max(np.abs(expected)) > 0.015  # 0.0165 m by t = 2.5 s
+    assert dx == pytest.approx(expected, abs=1e-5)

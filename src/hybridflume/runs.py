@@ -16,7 +16,7 @@ from pathlib import Path
 from .case.schema import Case
 from .coupling.hybrid import HybridRun
 from .io.checkpoint import CHECKPOINT
-from .io.rundir import SUMMARY, SolverRun
+from .io.rundir import HYBRID_WAVE_MODEL, SUMMARY, SolverRun
 from .sph.run import SPHRun
 from .waves2dv.run import WaveModelRun
 
@@ -36,6 +36,7 @@ def run_to_end(case: Case, run_dir: str | Path, threads: int | None = None) -> d
     runs can span sessions); returns that summary."""
     run_dir = Path(run_dir)
     if not (run_dir / SUMMARY).exists():
-        resume = (run_dir / CHECKPOINT).exists()
+        # A hybrid run continues stage by stage once its first stage has begun.
+        resume = (run_dir / CHECKPOINT).exists() or (run_dir / HYBRID_WAVE_MODEL).is_dir()
         open_run(case, run_dir, resume=resume, overwrite=not resume, threads=threads).run()
     return json.loads((run_dir / SUMMARY).read_text())

@@ -35,8 +35,13 @@ from hybridflume.runs import run_to_end
 
 HERE = Path(__file__).parent
 sys.path.insert(0, str(HERE.parent / "source_generation"))
-from cases import CONDITIONS, SWASH_CASE1, Condition  # noqa: E402
-from run import mean_height, read_swash_gauges  # noqa: E402
+from cases import (  # noqa: E402
+    CONDITIONS,
+    SWASH_CASE1,
+    Condition,
+    mean_height,
+    read_swash_gauges,
+)
 
 WAVE_MODEL = {"dx": 0.02, "layers": 3, "breaking": False, "output_interval": 0.02}
 NUMERICS = {"coefsound": 10.0}

@@ -15,7 +15,9 @@ from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
+import xarray as xr
 
+from hybridflume.analysis.zero_crossing import individual_waves
 from hybridflume.waves.dispersion import group_velocity_ratio, wavelength
 
 
@@ -154,8 +156,6 @@ def write_theory_record(kin, x, depth: float, times, layers: int, path: Path) ->
     """A theory wave written as a wave-model export (`coupling.records`): eta, the means of u
     over K sigma layers of the column d + eta (Gauss-Legendre, 8 points a layer) and w at
     their interfaces, layer 1 and interface 0 at the surface."""
-    import xarray as xr
-
     nodes, weights = np.polynomial.legendre.leggauss(8)
     t = np.asarray(times)[:, None]
     eta = kin.eta(x[None, :], t)
@@ -194,3 +194,19 @@ def irregular(c: Condition, dp: float, tmax: float, **zone) -> tuple[dict, dict]
     data["gauges"].append({"name": "m", "kind": "elevation", "x": round(array[1], 4)})
     return data, {"window": (info["window"][0], tmax), "gauges": info["gauges"],
                   "array": array, "front": (info["edge"], data["damping"][0]["x0"])}
+
+
+def mean_height(t, eta, window) -> float:
+    sel = (t >= window[0]) & (t <= window[1])
+    heights, _ = individual_waves(t[sel], eta[sel])
+    return float(np.mean(heights)) if len(heights) else float("nan")
+
+
+def read_swash_gauges() -> xr.Dataset:
+    """SWASH's own elevation at x = 10 and 12 m (its watl.tbl), named as the SPH gauges."""
+    from hybridflume.io.swash import read_swash_output
+
+    ds = read_swash_output(SWASH_CASE1 / "INPUT", SWASH_CASE1 / "watl.tbl")
+    x = ds["x"].values
+    return xr.Dataset({f"g{xg:g}_eta": ("time", ds["eta"].values[:, int(np.argmin(abs(x - xg)))])
+                       for xg in (10.0, 12.0)}, coords={"time": ds["time"].values})

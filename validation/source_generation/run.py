@@ -17,7 +17,6 @@ from pathlib import Path
 import numpy as np
 import xarray as xr
 
-from hybridflume.analysis.zero_crossing import individual_waves
 from hybridflume.case.schema import validate_case
 from hybridflume.runs import run_to_end
 
@@ -27,19 +26,15 @@ from cases import (  # noqa: E402
     SWASH_CASE1,
     driven,
     irregular,
+    mean_height,
     propagation,
+    read_swash_gauges,
     wall,
     wave_model_case1,
     write_theory_record,
 )
 
 HERE = Path(__file__).parent
-
-
-def mean_height(t, eta, window) -> float:
-    sel = (t >= window[0]) & (t <= window[1])
-    heights, _ = individual_waves(t[sel], eta[sel])
-    return float(np.mean(heights)) if len(heights) else float("nan")
 
 
 def run_case(data: dict, name: str, threads: int | None) -> tuple[xr.Dataset, dict]:
@@ -138,16 +133,6 @@ def fluid_volume(run_dir: Path, front: tuple[float, float], depth: float, dp: fl
         levels.append(np.sum(fluid) * dp * dp / (front[1] - front[0]))
     change = np.array(levels) - levels[0]
     return {"time": times, "level_percent_of_d": (100 * change / depth).round(3).tolist()}
-
-
-def read_swash_gauges() -> xr.Dataset:
-    """SWASH's own elevation at x = 10 and 12 m (its watl.tbl), named as the SPH gauges."""
-    from hybridflume.io.swash import read_swash_output
-
-    ds = read_swash_output(SWASH_CASE1 / "INPUT", SWASH_CASE1 / "watl.tbl")
-    x = ds["x"].values
-    return xr.Dataset({f"g{xg:g}_eta": ("time", ds["eta"].values[:, int(np.argmin(abs(x - xg)))])
-                       for xg in (10.0, 12.0)}, coords={"time": ds["time"].values})
 
 
 def write_theory_from(data: dict, record: Path) -> None:

@@ -327,7 +327,19 @@ class ActiveAbsorption(_Strict):
         None, gt=0, description="time scale of the pull-back [s]; default 5 T")
 
 
-class Wavemaker(_WaveParameters):
+class _AwasSwitch(BaseModel):
+    """`awas = true / false` switches the defaults of ActiveAbsorption on and off; a table
+    sets them."""
+
+    @field_validator("awas", mode="before", check_fields=False)
+    @classmethod
+    def _awas_switch(cls, value):
+        if isinstance(value, bool):
+            return {} if value else None
+        return value
+
+
+class Wavemaker(_WaveParameters, _AwasSwitch):
     """A piston wavemaker in the SPH tank (seed appendix D section 3.1): a boundary body of the
     kernel's thickness whose face rests at x, moved with the paddle signal e(t)."""
 
@@ -346,14 +358,6 @@ class Wavemaker(_WaveParameters):
     _section: ClassVar[str] = "wavemaker"
     _needs: ClassVar[dict] = {"regular": ("height", "period"), "irregular": ("hm0", "tp"),
               "solitary": ("height",), "series": ("file",), "record": ("source",)}
-
-    @field_validator("awas", mode="before")
-    @classmethod
-    def _awas_switch(cls, value):
-        # true / false switch the defaults on and off; a table sets them.
-        if isinstance(value, bool):
-            return {} if value else None
-        return value
 
     @model_validator(mode="after")
     def _check_record(self) -> Wavemaker:
@@ -453,7 +457,7 @@ class Damping(_Strict):
     z_max: float | None = Field(None, description="damp only below this z [m]")
 
 
-class Coupling(_Strict):
+class Coupling(_Strict, _AwasSwitch):
     """The hybrid model (seed main report section 3, appendix A section V; DESIGN.md section
     6): the wave model carries the waves over the foreshore from x_min to the coupling point,
     SPH computes the flow from there to the structure. The wave model runs first over
@@ -494,13 +498,6 @@ class Coupling(_Strict):
     awas: ActiveAbsorption | None = Field(
         ActiveAbsorption(), description="piston: active absorption (default on); false: the "
         "piston only follows the record, and what the structure reflects comes back")
-
-    @field_validator("awas", mode="before")
-    @classmethod
-    def _awas_switch(cls, value):
-        if isinstance(value, bool):
-            return {} if value else None
-        return value
 
 
 class KinematicsExport(_Strict):

@@ -84,8 +84,26 @@ def design_height(case: Case) -> float:
     return incident.height if incident.height is not None else 2.0 * incident.hm0
 
 
-def layout(case: Case) -> Layout:
-    """The joint of a hybrid case (module docstring)."""
+def boundary_layers(case: Case) -> int:
+    """Rows of SPH's boundary particles (`case.setup`: they fill the kernel support 2h)."""
+    return int(np.ceil(2.0 * case.numerics.coefh * np.sqrt(2.0) - 1e-9))
+
+
+def record_back(case: Case, drive: str) -> float:
+    """How far the record `drive` moves the piston back from rest over the run [m]."""
+    from .piston import RecordPaddle
+
+    c = case.coupling
+    record = read_record(drive, geometric_setup(case), c.swash_input, "coupling")
+    path = RecordPaddle(record, c.x).displacement(np.linspace(0.0, case.numerics.tmax, 20001))
+    return -min(0.0, float(np.min(path)))
+
+
+def layout(case: Case, back: float | None = None) -> Layout:
+    """The joint of a hybrid case (module docstring). A piston's room behind it is sized for
+    `back`, its record's largest backward excursion, when known (a recorded drive's is read
+    here; the wave model's once it has run), else for the linear stroke of the incident
+    waves."""
     c, d, n = case.coupling, case.domain, case.numerics
     setup = geometric_setup(case)
     depth = float(setup.depth(c.x))
@@ -100,12 +118,15 @@ def layout(case: Case) -> Layout:
     elif c.method == "source":
         behind = length
     else:
-        # Twice the linear stroke's half (AWAS may take a whole stroke back) plus the piston's
-        # boundary layers; the run checks the record's own excursion against it.
-        kd = wavenumber(2 * np.pi / period, depth, n.gravity) * depth
-        half_stroke = 0.5 * design_height(case) / float(biesel_height_to_stroke(kd))
-        layers = int(np.ceil(2.0 * n.coefh * np.sqrt(2.0) - 1e-9))
-        behind = 2.0 * half_stroke + (layers + 2) * n.dp
+        # The backward excursion, twice with AWAS (it may take as much again to absorb), plus
+        # the piston's boundary layers and two columns. The record's path includes its mean
+        # current (the return flow of the wave model's waves), which the linear stroke lacks.
+        if back is None and c.source != "model":
+            back = record_back(case, c.source)
+        if back is None:
+            kd = wavenumber(2 * np.pi / period, depth, n.gravity) * depth
+            back = 0.5 * design_height(case) / float(biesel_height_to_stroke(kd))
+        behind = back * (2.0 if c.awas is not None else 1.0) + (boundary_layers(case) + 2) * n.dp
     zone_start = c.x - 0.5 * width if c.method == "source" else c.x
     # Whole particle columns behind it: the piston face then rests exactly at x.
     behind = float(np.ceil(behind / n.dp - 1e-9) * n.dp)
@@ -143,6 +164,8 @@ def wave_model_case(case: Case, joint: Layout) -> Case:
     end = joint.zone[1]
     bed = _bed_between(case, case.domain.x_min, end)
     bed.append([joint.wave_model_x_max, bed[-1][1]])
+    # Two records beyond SPH's end: the zone's last frame pair lies inside the record.
+    data["numerics"]["tmax"] = case.numerics.tmax + 2.0 * joint.interval
     data.update(solver="wave_model", structures=[],
                 title=f"{case.title}: wave model over the foreshore")
     data["domain"].update(bathymetry=bed, x_max=joint.wave_model_x_max)
@@ -252,7 +275,12 @@ class HybridRun(SolverRun):
         self._time = 0.0
         if self.sph is None:
             drive = drive_source(self.case, self.run_dir)
-            if self.case.coupling.method == "piston":
+            c = self.case.coupling
+            if c.method == "piston" and c.source == "model" and c.damping_length is None:
+                self.joint = layout(self.case, record_back(self.case, drive))
+                self.log.info("SPH from x = %.4g m: room for the piston's stroke in the "
+                              "wave model's record", self.joint.sph_x_min)
+            elif c.method == "piston":
                 self._check_piston_room(drive)
             self.sph_case = sph_case(self.case, self.joint, drive)
             self.sph = self._stage(self.sph_case, SPH_DIR)
@@ -267,14 +295,10 @@ class HybridRun(SolverRun):
     def _check_piston_room(self, drive: str) -> None:
         """The record's backward stroke (twice it with AWAS, as `sph.wavemaker`) must stay in
         front of SPH's offshore wall; said in the coupling's terms."""
-        from .piston import RecordPaddle
-
         c, n = self.case.coupling, self.case.numerics
-        record = read_record(drive, geometric_setup(self.case), c.swash_input, "coupling")
-        back = -min(0.0, float(np.min(RecordPaddle(record, c.x).displacement(
-            np.linspace(0.0, n.tmax, 20001)))))
-        layers = int(np.ceil(2.0 * n.coefh * np.sqrt(2.0) - 1e-9))
-        need = back * (2.0 if c.awas is not None else 1.0) + (layers + 1) * n.dp
+        back = record_back(self.case, drive)
+        need = back * (2.0 if c.awas is not None else 1.0) + \
+            (boundary_layers(self.case) + 1) * n.dp
         room = c.x - self.joint.sph_x_min
         if need > room:
             raise ValueError(f"coupling.damping_length = {room:.4g} m: the record moves the "

@@ -45,6 +45,10 @@ class LayeredRecord:
         order = np.argsort(ds["x"].values)
         self.t = ds["time"].values.astype(float)
         self.x = ds["x"].values.astype(float)[order]
+        if len(self.x) < 2 or len(self.t) < 2:
+            raise ValueError(f"a kinematics record needs at least 2 points and 2 times (this "
+                             f"one: {len(self.x)} and {len(self.t)}); record a longer stretch "
+                             "or run longer")
         if np.any(np.diff(self.x) <= 0) or np.any(np.diff(self.t) <= 0):
             raise ValueError("a kinematics record needs distinct points and increasing times")
         self.depth_x = np.broadcast_to(np.asarray(depth, dtype=float), self.x.shape)[order]

@@ -145,6 +145,11 @@ class RunSummary:
     def line(self) -> str:
         """One line for the terminal."""
         extra = f", removed {self.details['removed']}" if "removed" in self.details else ""
+        wave = self.details.get("wave_model")
+        if self.solver == "hybrid":
+            extra = f", removed {self.details['sph']['removed']}" + (
+                f"; of the wall time the wave model {wave['wall_seconds']:.1f} s "
+                f"({wave['steps']:,} steps)" if wave else "")
         return (f"{self.steps:,} steps, {self.wall_seconds:.1f} s, "
                 f"{self.ns_per_unit_step:.0f} ns per {self.unit}{extra}")
 

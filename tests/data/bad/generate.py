@@ -22,6 +22,11 @@ PISTON_DOMAIN = {"bathymetry": [[-0.5, -0.3], [4.0, -0.3]], "x_min": -0.5, "x_ma
                  "z_top": 0.2}
 
 PISTON_SPH = {**SPH, "domain": PISTON_DOMAIN, "wavemaker": PISTON}
+HYBRID = {"title": "bad case", "solver": "hybrid", "numerics": {"dp": 0.02, "tmax": 1.0},
+          "domain": {"bathymetry": [[0.0, -0.4], [10.0, -0.4]], "x_max": 10.0},
+          "wave_model": {"dx": 0.05, "incident": {"type": "regular", "height": 0.05,
+                                                  "period": 1.5}},
+          "coupling": {"x": 5.0}}
 
 
 def case(base, path_values=(), **top):
@@ -31,7 +36,11 @@ def case(base, path_values=(), **top):
         for key in path[:-1]:
             node = node.setdefault(key, {}) if isinstance(key, str) else node[key]
         node[path[-1]] = value
-    data.update(top)
+    for key, value in top.items():  # None: leave the section out
+        if value is None:
+            data.pop(key, None)
+        else:
+            data[key] = value
     return data
 
 
@@ -171,6 +180,24 @@ CASES = {
                                    "wavemaker.awas.drift_limit = 1.5"),
     "awas_unknown_key": (case(PISTON_SPH, [(("wavemaker", "awas"), {"gauge_dist": 0.1})]),
                          "correct its spelling"),
+    # the hybrid model
+    "hybrid_without_coupling": (case(HYBRID, coupling=None), "needs a [coupling] section"),
+    "coupling_in_sph": (case(HYBRID, solver="sph"), "only for solver = 'hybrid'"),
+    "coupling_method_word": (case(HYBRID, [(("coupling", "method"), "paddle")]),
+                             "coupling.method = 'paddle'"),
+    "coupling_outside": (case(HYBRID, [(("coupling", "x"), 12.0)]), "coupling.x = 12"),
+    "coupling_too_close": (case(HYBRID, [(("coupling", "x"), 2.0)]),
+                           "move the coupling point shoreward"),
+    "coupling_record_missing": (case(HYBRID, coupling={"x": 5.0, "width": 2.0,
+                                                       "source": "run:no_such_run"}),
+                                "no kinematics.nc"),
+    "coupling_with_wavemaker": (case(HYBRID, wavemaker=PISTON), "remove [wavemaker]"),
+    "coupling_structure_seaward": (case(HYBRID, structures=[dict(WALL, x=4.0)]),
+                                   "starts seaward of coupling.x"),
+    "coupling_without_incident": (case(HYBRID, wave_model={"dx": 0.05}),
+                                  "needs [wave_model.incident]"),
+    "wavemaker_source_not_record": (case(PISTON_SPH, [(("wavemaker", "source"), "run:x")]),
+                                    "only for type = 'record'"),
     # source generation
     "source_without_target": (case(SPH, source_generation=[{"x": 1.0, "width": 0.8}]),
                               "give either type"),
@@ -248,7 +275,8 @@ def generated_cases() -> dict:
                  ("damping", 0)),
                 (case(SPH, source_generation=[SOURCE]), schema.SourceGeneration,
                  ("source_generation", 0)),
-                (PISTON_SPH, schema.Wavemaker, ("wavemaker",))]
+                (PISTON_SPH, schema.Wavemaker, ("wavemaker",)),
+                (HYBRID, schema.Coupling, ("coupling",))]
     cases = {}
     for base, model, where in sections:
         for name, info in model.model_fields.items():
@@ -257,7 +285,7 @@ def generated_cases() -> dict:
             for side, value in _violations(info):
                 cases[f"gen_{tag}_{side}"] = (case(base, [((*where, name), value)]),
                                               f"{dotted} = {value!r}")
-            if info.annotation in schema._NUMBERS:
+            if schema._NEEDED.get(info.annotation) == "a number":
                 cases[f"gen_{tag}_text"] = (case(base, [((*where, name), "1")]),
                                             f"{dotted} = '1': a number is needed")
     return cases
