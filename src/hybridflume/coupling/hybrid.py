@@ -16,9 +16,10 @@ it stands for, run one after the other into one run directory.
 The zone is [x - width/2, x + width/2], width one wavelength of the incident waves at x by
 default (the seed's L/Wsg = 1); for the piston it is only the stretch recorded around the face.
 Gauges go to the model whose domain holds them: the wave model takes the elevation and velocity
-gauges seaward of the zone's shoreward end, SPH every gauge shoreward of its x_min (both where
-they overlap, which puts the joint on one figure). The run directory holds the hybrid case at
-its top and the two runs in `wave_model/` and `sph/`; a killed run resumes stage by stage.
+gauges seaward of the zone's shoreward end, SPH every gauge shoreward of the zone's seaward end
+(of the piston face), both those in the zone (the joint on one figure). The run directory
+holds the hybrid case at its top and the two runs in `wave_model/` and `sph/`; a killed run
+resumes stage by stage.
 """
 
 from __future__ import annotations
@@ -189,7 +190,9 @@ def sph_case(case: Case, joint: Layout, drive: str) -> Case:
     x0 = joint.sph_x_min
     data.update(solver="sph", title=f"{case.title}: SPH at the structure")
     data["domain"].update(bathymetry=_bed_between(case, x0, case.domain.x_max), x_min=x0)
-    data["gauges"] = [g for g in data.get("gauges", []) if g.get("x") is None or g["x"] > x0]
+    # Not behind the generation: there SPH's water is damped or behind the piston.
+    front = joint.zone[0] if c.method == "source" else c.x
+    data["gauges"] = [g for g in data.get("gauges", []) if g.get("x") is None or g["x"] > front]
     swash = {"swash_input": c.swash_input} if c.swash_input is not None else {}
     if c.method == "source":
         data["source_generation"] = [{

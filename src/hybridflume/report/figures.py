@@ -174,6 +174,10 @@ def joint_gauges(hybrid: Case, runs: dict):
     for part, (case, _) in runs.items():
         label, color = styles[part]
         ax.axvspan(case.domain.x_min, case.domain.x_max, color=color, alpha=0.12, label=label)
+    if "sph" in runs:
+        for zone in runs["sph"][0].source_generation:
+            ax.axvspan(zone.x - zone.width / 2, zone.x + zone.width / 2, fill=False,
+                       hatch="//", edgecolor="k", lw=0, label="source zone")
     ax.axvline(hybrid.coupling.x, color="k", ls="--", lw=1, label="coupling point")
     for g in hybrid.gauges:
         if g.name in names:
