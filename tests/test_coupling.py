@@ -160,7 +160,8 @@ def test_hybrid_run_reproduces_the_wave_model_past_the_zone_and_resumes(tmp_path
     # H/dp = 2), makes the wave that the wave model alone makes over the same flume: 0.5 L and
     # 1 L past the zone its height within 5 % and correlation >= 0.95. The run is stopped
     # after its first SPH checkpoint and resumed: the wave model is not run again.
-    # Measured: heights +0.3 / +1.2 % of the wave model's, correlation 0.998 / 0.998.
+    # Measured: heights +2.0 / -2.1 % of the wave model's (0.0521 / 0.0551 m against 0.0511 /
+    # 0.0563 m), correlation 0.999 / 0.999.
     from hybridflume.analysis.zero_crossing import individual_waves
     from hybridflume.io.rundir import GAUGES, SUMMARY
     from hybridflume.report import write_report
