@@ -187,8 +187,8 @@ def _check_hybrid(case, case_path: Path) -> None:
     from .io.rundir import available_cores
     from .sph.speed_probe import PROBE_SECONDS, probe_ns_per_particle_step
 
-    joint, _, sph_case = parts(case)
-    _, wave, sph = hybrid_estimate(case)
+    joint, wave_case, sph_case = parts(case)
+    _, wave, sph = hybrid_estimate(wave_case, sph_case)
     all_sph = estimate(case.model_copy(update={"solver": "sph"}))
     threads = case.numerics.threads or available_cores()
     ns = probe_ns_per_particle_step(threads)

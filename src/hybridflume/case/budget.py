@@ -72,7 +72,9 @@ def estimate(case: Case) -> Estimate:
     from .setup import geometric_setup, sound_speed
 
     if case.solver == "hybrid":
-        return hybrid_estimate(case)[0]
+        from ..coupling.hybrid import parts
+
+        return hybrid_estimate(*parts(case)[1:])[0]
     n, d = case.numerics, case.domain
     setup = geometric_setup(case)
     depth = max(case.max_depth(), 1e-3)
@@ -95,12 +97,10 @@ def estimate(case: Case) -> Estimate:
                     steps * particles * NS_PER_PARTICLE_STEP * 1e-9, "numerics.dp", dp, 2)
 
 
-def hybrid_estimate(case: Case) -> tuple[Estimate, Estimate | None, Estimate]:
-    """(the hybrid run, its wave model, its SPH part): the parts run one after the other, so
-    their times add and the larger memory counts."""
-    from ..coupling.hybrid import parts
-
-    _, wave_case, sph_case = parts(case)
+def hybrid_estimate(wave_case: Case | None, sph_case: Case
+                    ) -> tuple[Estimate, Estimate | None, Estimate]:
+    """(the hybrid run, its wave model, its SPH part) from its parts (`coupling.hybrid.parts`):
+    they run one after the other, so their times add and the larger memory counts."""
     sph = estimate(sph_case)
     wave = estimate(wave_case) if wave_case is not None else None
     seconds = sph.seconds + (wave.seconds if wave is not None else 0.0)

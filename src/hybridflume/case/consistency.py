@@ -47,14 +47,21 @@ def case_problems(case: Case) -> list[str]:
 
 
 def _hybrid_problems(case: Case) -> list[str]:
-    """The coupling's layout and the problems of the two cases it stands for."""
+    """Structures in the SPH part, the coupling's layout and the problems of the two cases it
+    stands for."""
     from ..coupling.hybrid import parts
+    from .setup import geometric_setup
 
+    x, bed = case.coupling.x, geometric_setup(case).bed
+    problems = [f"structures '{s.name}' starts seaward of coupling.x = {x}: the structures "
+                "stand in the SPH part, shoreward of the coupling zone; move the coupling "
+                "point seaward" for s in case.structures
+                if structure_polygon(s, bed)[:, 0].min() <= x]
     try:
         parts(case)
     except ValueError as err:
-        return str(err).splitlines()
-    return []
+        problems += str(err).splitlines()
+    return problems
 
 
 def _bed_problems(case: Case, setup) -> list[str]:

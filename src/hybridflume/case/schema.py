@@ -637,11 +637,6 @@ class Case(_Strict):
                             "wavelength of the recorded waves)")
         if c.swash_input is not None and not c.source.startswith("swash:"):
             problems.append("coupling.swash_input: only for source = 'swash:...'")
-        for s in self.structures:
-            if min(p[0] for p in structure_outline_x(s)) <= c.x:
-                problems.append(f"structures '{s.name}' starts seaward of coupling.x = {c.x}: "
-                                "the structures stand in the SPH part, shoreward of the "
-                                "coupling zone; move the coupling point seaward")
         return problems
 
     def _generation_problems(self) -> list[str]:
@@ -698,15 +693,6 @@ class Case(_Strict):
         """Deepest still-water depth over the tank [m]."""
         zb = min(p[1] for p in self.domain.bathymetry)
         return self.domain.still_water_level - zb
-
-
-def structure_outline_x(s) -> list[Point]:
-    """Points whose x bound the structure's extent along the flume."""
-    if isinstance(s, PolygonStructure):
-        return s.points
-    if isinstance(s, VerticalWall):
-        return [(s.x, s.crest), (s.x + s.thickness, s.crest)]
-    return [(s.toe_x, s.crest)]
 
 
 def polygon_problems(field: str, points: list[Point]) -> list[str]:

@@ -121,11 +121,16 @@ def geometric_setup(case: Case) -> Setup:
     h = n.coefh * np.sqrt(2.0) * n.dp
     fields = dict(dp=n.dp, h=h, kernel_alpha=7.0 / (4.0 * np.pi * h * h),
                   particle_volume=n.dp**2, particle_mass=n.rho0 * n.dp**2,
-                  boundary_layers=int(np.ceil(2.0 * h / n.dp - 1e-9)))
+                  boundary_layers=boundary_layers(n))
     if case.wavemaker is not None:
         x_face = piston_face(case)
         fields.update(piston_x=x_face, paddle_depth=float(setup.depth(x_face)))
     return dataclasses.replace(setup, **fields)
+
+
+def boundary_layers(numerics) -> int:
+    """Rows of boundary particles that fill the kernel support 2h = 2 coefh sqrt(2) dp."""
+    return int(np.ceil(2.0 * numerics.coefh * np.sqrt(2.0) - 1e-9))
 
 
 def sound_speed(case: Case, d_max: float) -> float:

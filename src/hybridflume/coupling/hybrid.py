@@ -33,7 +33,7 @@ from pathlib import Path
 import numpy as np
 
 from ..case.schema import Case, CaseError, validate_case
-from ..case.setup import geometric_setup
+from ..case.setup import boundary_layers, geometric_setup
 from ..io.checkpoint import CHECKPOINT
 from ..io.rundir import HYBRID_SPH as SPH_DIR
 from ..io.rundir import HYBRID_WAVE_MODEL as WAVE_MODEL_DIR
@@ -85,11 +85,6 @@ def design_height(case: Case) -> float:
     return incident.height if incident.height is not None else 2.0 * incident.hm0
 
 
-def boundary_layers(case: Case) -> int:
-    """Rows of SPH's boundary particles (`case.setup`: they fill the kernel support 2h)."""
-    return int(np.ceil(2.0 * case.numerics.coefh * np.sqrt(2.0) - 1e-9))
-
-
 def record_back(case: Case, drive: str) -> float:
     """How far the record `drive` moves the piston back from rest over the run [m]."""
     from .piston import RecordPaddle
@@ -127,7 +122,8 @@ def layout(case: Case, back: float | None = None) -> Layout:
         if back is None:
             kd = wavenumber(2 * np.pi / period, depth, n.gravity) * depth
             back = 0.5 * design_height(case) / float(biesel_height_to_stroke(kd))
-        behind = back * (2.0 if c.awas is not None else 1.0) + (boundary_layers(case) + 2) * n.dp
+        behind = back * (2.0 if c.awas is not None else 1.0) + \
+            (boundary_layers(n) + 2) * n.dp
     zone_start = c.x - 0.5 * width if c.method == "source" else c.x
     # Whole particle columns behind it: the piston face then rests exactly at x.
     behind = float(np.ceil(behind / n.dp - 1e-9) * n.dp)
@@ -245,7 +241,6 @@ class HybridRun(SolverRun):
         if overwrite:
             for folder in (WAVE_MODEL_DIR, SPH_DIR):
                 shutil.rmtree(self.run_dir / folder, ignore_errors=True)
-        self._time = 0.0
         if not resume:
             self.log.info("hybrid '%s': coupling at x = %g m (%s), zone %.4g .. %.4g m; wave "
                           "model over %g .. %.4g m, SPH over %.4g .. %g m", case.title,
@@ -255,7 +250,7 @@ class HybridRun(SolverRun):
 
     @property
     def time(self) -> float:
-        return self.sph.time if self.sph is not None else self._time
+        return self.sph.time if self.sph is not None else 0.0
 
     def _stage(self, stage_case: Case, folder: str):
         """The run of one stage: continued where a checkpoint is, else started afresh."""
@@ -275,7 +270,6 @@ class HybridRun(SolverRun):
             wave = self._stage(self.wave_case, WAVE_MODEL_DIR)
             done = wave.run(progress)
             self.log.info("wave model: %s", done.line())
-        self._time = 0.0
         if self.sph is None:
             drive = drive_source(self.case, self.run_dir)
             c = self.case.coupling
@@ -301,7 +295,7 @@ class HybridRun(SolverRun):
         c, n = self.case.coupling, self.case.numerics
         back = record_back(self.case, drive)
         need = back * (2.0 if c.awas is not None else 1.0) + \
-            (boundary_layers(self.case) + 1) * n.dp
+            (boundary_layers(self.case.numerics) + 1) * n.dp
         room = c.x - self.joint.sph_x_min
         if need > room:
             raise ValueError(f"coupling.damping_length = {room:.4g} m: the record moves the "
