@@ -231,9 +231,17 @@ def test_hybrid_piston_follows_the_wave_model_s_depth_averaged_velocity(tmp_path
             "coupling": {"x": 3.0, "method": "piston", "width": 1.0, "awas": False}}
     run_dir = tmp_path / "piston"
     open_run(validate_case(data), run_dir).run()
-    record = LayeredRecord.from_export(run_dir / "wave_model" / EXPORT_FILE)
+    # Independently of `coupling.piston`: the export's layer means, averaged over the layers,
+    # linear in x to the face and in time, integrated on a fine grid.
+    with xr.open_dataset(run_dir / "wave_model" / EXPORT_FILE) as rec:
+        times = rec["time"].values
+        mean = rec["u_k"].mean("layer").values  # [time, point]
+        u_face = np.array([np.interp(3.0, rec["x"].values, row) for row in mean])
     with xr.open_dataset(run_dir / "sph" / GAUGES) as ds:
         t, dx = ds["time"].values, ds["wavemaker_dx"].values
-    expected = RecordPaddle(record, 3.0).displacement(t)
+    fine = np.arange(0.0, t[-1] + 1e-4, 1e-4)
+    u = np.interp(fine, times, u_face)
+    path = np.concatenate([[0.0], np.cumsum(0.5 * (u[1:] + u[:-1]) * np.diff(fine))])
+    expected = np.interp(t, fine, path)
     assert np.max(np.abs(expected)) > 0.015  # 0.0165 m by t = 2.5 s
     assert dx == pytest.approx(expected, abs=1e-5)
