@@ -128,9 +128,11 @@ NB_MODULE(_core, m) {
              "Advance nsteps steps without returning to Python between them; moving bodies keep "
              "the velocity last set (SPHModel.step drives them step by step).")
         .def("sort", &hf::Engine::sort)
-        .def("evaluate", &hf::Engine::evaluate, nb::call_guard<nb::gil_scoped_release>(),
+        .def("evaluate", &hf::Engine::evaluate, nb::arg("gather") = false,
+             nb::call_guard<nb::gil_scoped_release>(),
              "One interaction pass at the present state, no step: arrays() then holds its ax, "
-             "az (without gravity) and drho.")
+             "az (without gravity) and drho. gather: by the GPU's form of the pass (each "
+             "particle over all its neighbours) instead of the CPU's (each pair once).")
         .def("arrays", &particle_arrays,
              "Copies of all particle arrays (sorted by cell), with the last pass's ax, az, drho.")
         .def("pressure",

@@ -42,3 +42,28 @@ def test_fluid_and_walls_exchange_equal_and_opposite_forces(viscoboundfactor, pr
         on_fluid, on_tank = fluid_force_and_wall_reaction(model)
         assert np.abs(on_tank).max() > 10.0  # N/m: the walls hold the column
         assert on_fluid == pytest.approx(-on_tank, abs=1e-4 * np.abs(on_tank).max()), t
+
+
+@pytest.mark.parametrize("pressure_gradient,viscotype", [("kgc", "artificial"),
+                                                         ("standard", "laminar")])
+def test_pair_once_pass_gives_the_gathers_sums(pressure_gradient, viscotype):
+    # The CPU's pass visits each pair once and adds its terms to both particles; the gather (a
+    # GPU kernel's form) sums each particle over all its neighbours. On a surging dam break
+    # (particles crossing cells, boundary pairs, the surface) they must agree to the rounding
+    # of float sums in another order: a wrong sign or mass on the neighbour's side of any term,
+    # or a pair missed or counted twice, is off by the size of that term.
+    model = SPHModel(validate_case(dam_break_case(a=0.1, n=20, viscotype=viscotype,
+                                                  pressure_gradient=pressure_gradient)))
+    model.advance_to(0.06)
+    state = model.state()
+    sums = {}
+    for gather in (False, True):
+        model.restore(state)
+        model.engine.evaluate(gather=gather)
+        sums[gather] = model.engine.arrays()
+    assert np.array_equal(sums[False]["id"], sums[True]["id"])
+    for key in ("ax", "az", "drho", "bxx", "bxz", "bzz"):
+        pair_once, gather = sums[False][key], sums[True][key]
+        scale = float(np.abs(gather).max())
+        assert scale > 0 or key == "bxz"
+        assert pair_once == pytest.approx(gather, abs=2e-5 * max(scale, 1.0)), key

@@ -1,4 +1,5 @@
-// The SPH engine loop: sort, interaction pass (gather, parallel over particles), integrators.
+// The SPH engine loop: sort, interaction pass (each pair once, parallel over column blocks),
+// integrators.
 #include "engine.hpp"
 
 #include <algorithm>
@@ -136,7 +137,7 @@ void Engine::sort() {
     zf_.resize(kept);
 }
 
-Engine::PassMax Engine::interact() {
+Engine::PassMax Engine::interact(bool gather) {
     const long n = (long)s_.size();
     const PairConstants c = make_pair_constants(p_);
     const ParticleView v = view_of(s_);
@@ -153,14 +154,55 @@ Engine::PassMax Engine::interact() {
                              s_.type.data(), nstate_.data(), cell_.data()};
     const CellView g = grid_.view();
     double force2_max = 0.0, visc_max = 0.0;
-    // Gather, parallel over particles, in blocks with dynamic scheduling (DESIGN.md section 3).
+    if (gather) {
+        // One particle at a time over all its neighbours, as a GPU kernel would.
 #pragma omp parallel for schedule(dynamic, 512) reduction(max : force2_max, visc_max)
-    for (long a = 0; a < n; ++a) {
-        const PassLimits lim = interact_particle(a, in, g, c, v);
-        force2_max = std::max(force2_max, lim.force2);
-        visc_max = std::max(visc_max, lim.visc);
+        for (long a = 0; a < n; ++a) {
+            const PassLimits lim = interact_particle(a, in, g, c, v);
+            force2_max = std::max(force2_max, lim.force2);
+            visc_max = std::max(visc_max, lim.visc);
+        }
+        return {std::sqrt(force2_max), visc_max};
     }
-    return {std::sqrt(force2_max), visc_max};
+
+    // Each pair once. The sums start at zero; M is summed where B is kept (B was packed into
+    // the neighbour state above and is set again from M at the end).
+    const bool kgc = c.gradient_correction == GRADIENT_KGC;
+    std::fill(s_.ax.begin(), s_.ax.end(), 0.0f);
+    std::fill(s_.az.begin(), s_.az.end(), 0.0f);
+    std::fill(s_.drho.begin(), s_.drho.end(), 0.0f);
+    if (kgc) {
+        std::fill(s_.bxx.begin(), s_.bxx.end(), 0.0f);
+        std::fill(s_.bxz.begin(), s_.bxz.end(), 0.0f);
+        std::fill(s_.bzz.begin(), s_.bzz.end(), 0.0f);
+    }
+    const SumsView acc{s_.ax.data(), s_.az.data(), s_.drho.data(),
+                       s_.bxx.data(), s_.bxz.data(), s_.bzz.data()};
+    // A particle's pairs reach from one column left to one right of its own, so blocks of
+    // BLOCK_COLUMNS >= 2 columns two blocks apart never add to the same particle: the even
+    // blocks run in parallel, then the odd ones (dynamic scheduling, DESIGN.md section 3). Each
+    // block runs in one thread in a fixed order, so the sums do not depend on the threads.
+    constexpr int BLOCK_COLUMNS = 4;
+    const int nblocks = (g.nx + BLOCK_COLUMNS - 1) / BLOCK_COLUMNS;
+    float visc_pairs = 0.0f;
+    for (int colour = 0; colour < 2; ++colour) {
+#pragma omp parallel for schedule(dynamic, 1) reduction(max : visc_pairs)
+        for (int k = colour; k < nblocks; k += 2) {
+            const int c0 = k * BLOCK_COLUMNS, c1 = std::min(c0 + BLOCK_COLUMNS, g.nx);
+            for (int row = 0; row < g.nz; ++row) {
+                const uint32_t a1 = g.begin[row * g.nx + c1];
+                for (uint32_t a = g.begin[row * g.nx + c0]; a < a1; ++a)
+                    visc_pairs = std::max(visc_pairs, interact_forward(a, in, g, c, acc));
+            }
+        }
+    }
+#pragma omp parallel for schedule(static) reduction(max : force2_max)
+    for (long a = 0; a < n; ++a) {
+        const PairSums sums{s_.ax[a], s_.az[a], s_.drho[a], 0.0f,
+                            {s_.bxx[a], s_.bxz[a], s_.bzz[a]}};
+        force2_max = std::max(force2_max, finish_particle(a, sums, s_.type[a] == FLUID, c, v));
+    }
+    return {std::sqrt(force2_max), (double)visc_pairs};
 }
 
 double Engine::next_dt(const PassMax& m) {

@@ -35,10 +35,11 @@ public:
     void sort();
     // One interaction pass at the present state (ax, az, drho, correction) and the force
     // sums of tagged structures, no step: to inspect the right-hand side, or to have the
-    // forces of the initial state before the first step.
-    void evaluate() {
+    // forces of the initial state before the first step. gather: by the GPU's form of the pass
+    // (each particle over all its neighbours) instead of the CPU's (each pair once).
+    void evaluate(bool gather = false) {
         sort();
-        interact();
+        interact(gather);
         accumulate_tag_forces();
     }
 
@@ -75,7 +76,7 @@ public:
 
 private:
     struct PassMax { double force = 0.0, visc = 0.0; };
-    PassMax interact();
+    PassMax interact(bool gather = false);
     double next_dt(const PassMax& m);
     StepConstants step_constants() const;
     void step_symplectic();

@@ -160,12 +160,17 @@ struct PairSums {
     CorrectionSums m;  // the correction matrix M (with GRADIENT_KGC only)
 };
 
-// Everything one neighbour b contributes to particle a. dx, dz = r_a - r_b.
+// Everything the pair (a, b) contributes to both particles, dx, dz = r_a - r_b: to a's sums sa
+// and to b's sums sb (grad_b W_ba = -grad_a W_ab, so each term is a's with the other mass and,
+// for the antisymmetric ones, the opposite sign). The pair's kernel, distances and viscous
+// factor are computed once for both. A gather loop passes a scratch sb that the compiler drops;
+// the CPU's pass visits each pair once and keeps both (passes.hpp). visc_max goes to sa only
+// (it is symmetric and only its largest value over all pairs is used).
 // both_fluid enables the density diffusion term; between fluid and boundary the viscous term is
 // scaled by visc_bound (DualSPHysics' ViscoBoundFactor).
 HF_HD void add_pair(float dx, float dz, float r2, const NeighbourState& a,
-                    const NeighbourState& b, float mass_b, bool both_fluid,
-                    const PairConstants& c, PairSums& s) {
+                    const NeighbourState& b, float mass_a, float mass_b, bool both_fluid,
+                    const PairConstants& c, PairSums& sa, PairSums& sb) {
     const float q = sqrtf(r2) * c.inv_h;
     const float F = wendland_grad_factor(q, c.grad_coef);
     const float frx = F * dx, frz = F * dz;  // grad_a W_ab
@@ -174,11 +179,14 @@ HF_HD void add_pair(float dx, float dz, float r2, const NeighbourState& a,
     const float r_dot_gradw = F * r2;
     const float inv_r2eta = 1.0f / (r2 + c.eta2);
 
-    // Continuity equation (eq. 1).
-    float drho = mass_b * (dvx * frx + dvz * frz);
-    if (both_fluid && c.density_diffusion != DDT_NONE)
-        drho += density_diffusion(dz, r_dot_gradw, inv_r2eta, a.rho, b, mass_b, c);
-    s.drho += drho;
+    // Continuity equation (eq. 1): (v_b - v_a) . grad_b W_ba = (v_a - v_b) . grad_a W_ab.
+    const float dv_gradw = dvx * frx + dvz * frz;
+    sa.drho += mass_b * dv_gradw;
+    sb.drho += mass_a * dv_gradw;
+    if (both_fluid && c.density_diffusion != DDT_NONE) {
+        sa.drho += density_diffusion(dz, r_dot_gradw, inv_r2eta, a.rho, b, mass_b, c);
+        sb.drho += density_diffusion(-dz, r_dot_gradw, inv_r2eta, b.rho, a, mass_a, c);
+    }
 
     // Momentum equation (eq. 2): pressure and viscous terms. With the correction, each side's
     // pressure takes its own B: -sum_b m_b (P_a B_a + P_b B_b) grad_a W_ab / (rho_a rho_b). That
@@ -189,14 +197,23 @@ HF_HD void add_pair(float dx, float dz, float r2, const NeighbourState& a,
     // on disordered particles, not its zeroth-order error.
     float coef = 0.0f;
     if (c.gradient_correction == GRADIENT_KGC) {
-        const float vol_b = mass_b * b.inv_rho;
-        s.m.mxx -= vol_b * frx * dx;
-        s.m.mxz -= vol_b * frx * dz;
-        s.m.mzz -= vol_b * frz * dz;
-        const float k = mass_b * a.inv_rho * b.inv_rho;
+        // M_a and M_b take the same product: grad_b W_ba (x) r_ba = grad_a W_ab (x) r_ab.
+        const float mxx = frx * dx, mxz = frx * dz, mzz = frz * dz;
+        const float vol_a = mass_a * a.inv_rho, vol_b = mass_b * b.inv_rho;
+        sa.m.mxx -= vol_b * mxx;
+        sa.m.mxz -= vol_b * mxz;
+        sa.m.mzz -= vol_b * mzz;
+        sb.m.mxx -= vol_a * mxx;
+        sb.m.mxz -= vol_a * mxz;
+        sb.m.mzz -= vol_a * mzz;
+        const float inv_rho_ab = a.inv_rho * b.inv_rho;
         const float pxz = a.pbxz + b.pbxz;
-        s.ax -= k * ((a.pbxx + b.pbxx) * frx + pxz * frz);
-        s.az -= k * (pxz * frx + (a.pbzz + b.pbzz) * frz);
+        const float fx = inv_rho_ab * ((a.pbxx + b.pbxx) * frx + pxz * frz);
+        const float fz = inv_rho_ab * (pxz * frx + (a.pbzz + b.pbzz) * frz);
+        sa.ax -= mass_b * fx;
+        sa.az -= mass_b * fz;
+        sb.ax += mass_a * fx;
+        sb.az += mass_a * fz;
     } else {
         coef = (a.p + b.p) * a.inv_rho * b.inv_rho;
     }
@@ -204,16 +221,20 @@ HF_HD void add_pair(float dx, float dz, float r2, const NeighbourState& a,
     if (c.viscosity == VISCO_ARTIFICIAL) {
         coef += visc_scale * artificial_viscosity(vr_dot, inv_r2eta, a, b, c);
     } else {
-        const float lam = visc_scale * mass_b *
+        const float lam = visc_scale *
                           laminar_viscosity_factor(r_dot_gradw, inv_r2eta, a.rho, b.rho, c);
-        s.ax += lam * dvx;
-        s.az += lam * dvz;
+        sa.ax += mass_b * lam * dvx;
+        sa.az += mass_b * lam * dvz;
+        sb.ax -= mass_a * lam * dvx;
+        sb.az -= mass_a * lam * dvz;
     }
-    s.ax -= mass_b * coef * frx;
-    s.az -= mass_b * coef * frz;
+    sa.ax -= mass_b * coef * frx;
+    sa.az -= mass_b * coef * frz;
+    sb.ax += mass_a * coef * frx;
+    sb.az += mass_a * coef * frz;
 
     const float mu = fabsf(c.h * vr_dot * inv_r2eta);
-    s.visc_max = mu > s.visc_max ? mu : s.visc_max;
+    sa.visc_max = mu > sa.visc_max ? mu : sa.visc_max;
 }
 
 }  // namespace hf

@@ -6,7 +6,8 @@
 // sorting an already sorted array leaves it unchanged (results do not depend on extra sorts).
 //
 // The walk over the candidates of a cell's 3 x 3 block is one HF_HD template (for_each_candidate)
-// over a raw view of the grid, shared by the interaction pass and the sampling at points.
+// over a raw view of the grid, shared by the gather form of the interaction pass and the
+// sampling at points; the CPU's pass walks the forward half of it (for_each_forward_candidate).
 #pragma once
 #include <cmath>
 #include <cstdint>
@@ -36,6 +37,21 @@ HF_HD void for_each_candidate(const CellView& g, int cx, int cz, Visit& visit) {
         const uint32_t b1 = g.begin[row * g.nx + c_hi + 1];
         for (uint32_t b = g.begin[row * g.nx + c_lo]; b < b1; ++b) visit(b);
     }
+}
+
+// Calls visit(b) once for every particle b of the 3 x 3 block around particle a's cell
+// (cx, cz) that follows a in this order: the rest of a's own cell and the cell to its right
+// (contiguous in the sorted arrays), then the three cells of the row above. Over all particles
+// this visits each pair of the 3 x 3 search exactly once.
+template <class Visit>
+inline void for_each_forward_candidate(const CellView& g, uint32_t a, int cx, int cz,
+                                       Visit& visit) {
+    const uint32_t same_row_end = g.begin[cz * g.nx + imin(cx + 1, g.nx - 1) + 1];
+    for (uint32_t b = a + 1; b < same_row_end; ++b) visit(b);
+    if (cz + 1 >= g.nz) return;
+    const int row = (cz + 1) * g.nx;
+    const uint32_t b1 = g.begin[row + imin(cx + 1, g.nx - 1) + 1];
+    for (uint32_t b = g.begin[row + imax(cx - 1, 0)]; b < b1; ++b) visit(b);
 }
 
 struct CellGrid {

@@ -37,15 +37,80 @@ struct PassLimits {
     double force2, visc;
 };
 
-// Particle a's sums over its neighbours (fluid-fluid and fluid-boundary pairs only), stored as
-// its acceleration, density rate and correction matrix. The particle itself is not skipped: its
-// pair terms are exactly zero (r_ab = v_ab = 0).
+HF_HD float mass_of(bool fluid, const PairConstants& c) {
+    return fluid ? c.mass_fluid : c.mass_bound;
+}
+
+// The end of an interaction pass at particle a, from its complete sums: its acceleration and
+// density rate stored, the correction matrix set from M (fluid; a boundary particle keeps
+// B = I), and the force part of its time-step limit returned (fluid only; zero elsewhere).
+HF_HD double finish_particle(long a, const PairSums& sums, bool fluid, const PairConstants& c,
+                             const ParticleView& out) {
+    out.ax[a] = sums.ax;
+    out.az[a] = sums.az;
+    out.drho[a] = sums.drho;
+    if (c.gradient_correction == GRADIENT_KGC) {
+        // This pass's matrix corrects the next pass (half a step later: positions move by
+        // 1e-3 dp in between), so the correction needs no neighbour loop of its own.
+        if (fluid) {
+            set_correction(sums.m, out.bxx[a], out.bxz[a], out.bzz[a]);
+        } else {
+            out.bxx[a] = 1.0f;
+            out.bxz[a] = 0.0f;
+            out.bzz[a] = 1.0f;
+        }
+    }
+    if (!fluid) return 0.0;
+    const double fx = sums.ax + c.gx, fz = sums.az + c.gz;
+    return fx * fx + fz * fz;
+}
+
+// Gather: particle a's sums over all its neighbours (fluid-fluid and fluid-boundary pairs
+// only), each pair computed from a's side. This is the form of a GPU kernel (one thread per
+// particle, no writes to neighbours); the CPU runs interact_forward, which tests compare with
+// this one. The particle itself is not skipped: its pair terms are exactly zero.
 HF_HD PassLimits interact_particle(long a, const InteractionView& in, const CellView& g,
                                    const PairConstants& c, const ParticleView& out) {
     const double xa = in.x[a], za = in.z[a];
     const float xfa = in.xf[a], zfa = in.zf[a];
     const NeighbourState sa = in.ns[a];
     const bool fluid_a = in.type[a] == FLUID;
+    const float mass_a = mass_of(fluid_a, c);
+    PairSums sums{}, unused{};
+    auto visit = [&](uint32_t b) {
+        const float fx = xfa - in.xf[b], fz = zfa - in.zf[b];
+        if (fx * fx + fz * fz >= c.support2) return;
+        const bool fluid_b = in.type[b] == FLUID;
+        if (!fluid_a && !fluid_b) return;
+        const float dx = (float)(xa - in.x[b]), dz = (float)(za - in.z[b]);
+        add_pair(dx, dz, dx * dx + dz * dz, sa, in.ns[b], mass_a, mass_of(fluid_b, c),
+                 fluid_a && fluid_b, c, sums, unused);
+    };
+    for_each_candidate(g, (int)(in.cell[a] % g.nx), (int)(in.cell[a] / g.nx), visit);
+    const double force2 = finish_particle(a, sums, fluid_a, c, out);
+    return {force2, fluid_a ? (double)sums.visc_max : 0.0};
+}
+
+// Where the CPU's pass sums: per particle, the acceleration, density rate and (with the
+// correction) M, added to by every pair the particle is in.
+struct SumsView {
+    float *ax, *az, *drho, *mxx, *mxz, *mzz;
+};
+
+// Each pair once (the CPU's pass; half the pair work of the gather): particle a with its
+// forward neighbours (for_each_forward_candidate), both sides' terms added to the sums, a's
+// own at the end. Two particles of one pass may add to the same neighbour, so the engine runs
+// this over column blocks two colours apart (engine.cpp). Returns the largest viscous term of
+// a's pairs (the pair's value is symmetric; fluid-boundary pairs count, as in the gather,
+// where the fluid particle sees them).
+inline float interact_forward(uint32_t a, const InteractionView& in, const CellView& g,
+                              const PairConstants& c, const SumsView& acc) {
+    const double xa = in.x[a], za = in.z[a];
+    const float xfa = in.xf[a], zfa = in.zf[a];
+    const NeighbourState sa = in.ns[a];
+    const bool fluid_a = in.type[a] == FLUID;
+    const float mass_a = mass_of(fluid_a, c);
+    const bool kgc = c.gradient_correction == GRADIENT_KGC;
     PairSums sums{};
     auto visit = [&](uint32_t b) {
         const float fx = xfa - in.xf[b], fz = zfa - in.zf[b];
@@ -53,20 +118,28 @@ HF_HD PassLimits interact_particle(long a, const InteractionView& in, const Cell
         const bool fluid_b = in.type[b] == FLUID;
         if (!fluid_a && !fluid_b) return;
         const float dx = (float)(xa - in.x[b]), dz = (float)(za - in.z[b]);
-        add_pair(dx, dz, dx * dx + dz * dz, sa, in.ns[b],
-                 fluid_b ? c.mass_fluid : c.mass_bound, fluid_a && fluid_b, c, sums);
+        PairSums sb{};
+        add_pair(dx, dz, dx * dx + dz * dz, sa, in.ns[b], mass_a, mass_of(fluid_b, c),
+                 fluid_a && fluid_b, c, sums, sb);
+        acc.ax[b] += sb.ax;
+        acc.az[b] += sb.az;
+        acc.drho[b] += sb.drho;
+        if (kgc) {
+            acc.mxx[b] += sb.m.mxx;
+            acc.mxz[b] += sb.m.mxz;
+            acc.mzz[b] += sb.m.mzz;
+        }
     };
-    for_each_candidate(g, (int)(in.cell[a] % g.nx), (int)(in.cell[a] / g.nx), visit);
-    out.ax[a] = sums.ax;
-    out.az[a] = sums.az;
-    out.drho[a] = sums.drho;
-    if (!fluid_a) return {0.0, 0.0};
-    // This pass's matrix corrects the next pass (half a step later: positions move by 1e-3 dp
-    // in between), so the correction needs no neighbour loop of its own.
-    if (c.gradient_correction == GRADIENT_KGC)
-        set_correction(sums.m, out.bxx[a], out.bxz[a], out.bzz[a]);
-    const double fx = sums.ax + c.gx, fz = sums.az + c.gz;
-    return {fx * fx + fz * fz, (double)sums.visc_max};
+    for_each_forward_candidate(g, a, (int)(in.cell[a] % g.nx), (int)(in.cell[a] / g.nx), visit);
+    acc.ax[a] += sums.ax;
+    acc.az[a] += sums.az;
+    acc.drho[a] += sums.drho;
+    if (kgc) {
+        acc.mxx[a] += sums.m.mxx;
+        acc.mxz[a] += sums.m.mxz;
+        acc.mzz[a] += sums.m.mzz;
+    }
+    return sums.visc_max;
 }
 
 // Kernel sums at a point over fluid particles:
