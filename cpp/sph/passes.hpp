@@ -65,30 +65,44 @@ HF_HD double finish_particle(long a, const PairSums& sums, bool fluid, const Pai
     return fx * fx + fz * fz;
 }
 
+// Particle a as one end of its pairs: what every pair reads of it, and the test and terms of
+// one candidate b (within the support, not two boundary particles), added to a's sums sa and
+// b's sums sb. Shared by both forms of the pass.
+struct PairOrigin {
+    double x, z;
+    float xf, zf, mass;
+    NeighbourState state;
+    bool fluid;
+
+    HF_HD PairOrigin(long a, const InteractionView& in, const PairConstants& c)
+        : x(in.x[a]), z(in.z[a]), xf(in.xf[a]), zf(in.zf[a]),
+          mass(mass_of(in.type[a] == FLUID, c)), state(in.ns[a]), fluid(in.type[a] == FLUID) {}
+
+    HF_HD bool add(uint32_t b, const InteractionView& in, const PairConstants& c, PairSums& sa,
+                   PairSums& sb) const {
+        const float fx = xf - in.xf[b], fz = zf - in.zf[b];
+        if (fx * fx + fz * fz >= c.support2) return false;
+        const bool fluid_b = in.type[b] == FLUID;
+        if (!fluid && !fluid_b) return false;
+        const float dx = (float)(x - in.x[b]), dz = (float)(z - in.z[b]);
+        add_pair(dx, dz, dx * dx + dz * dz, state, in.ns[b], mass, mass_of(fluid_b, c),
+                 fluid && fluid_b, c, sa, sb);
+        return true;
+    }
+};
+
 // Gather: particle a's sums over all its neighbours (fluid-fluid and fluid-boundary pairs
 // only), each pair computed from a's side. This is the form of a GPU kernel (one thread per
 // particle, no writes to neighbours); the CPU runs interact_forward, which tests compare with
 // this one. The particle itself is not skipped: its pair terms are exactly zero.
 HF_HD PassLimits interact_particle(long a, const InteractionView& in, const CellView& g,
                                    const PairConstants& c, const ParticleView& out) {
-    const double xa = in.x[a], za = in.z[a];
-    const float xfa = in.xf[a], zfa = in.zf[a];
-    const NeighbourState sa = in.ns[a];
-    const bool fluid_a = in.type[a] == FLUID;
-    const float mass_a = mass_of(fluid_a, c);
+    const PairOrigin origin(a, in, c);
     PairSums sums{}, unused{};
-    auto visit = [&](uint32_t b) {
-        const float fx = xfa - in.xf[b], fz = zfa - in.zf[b];
-        if (fx * fx + fz * fz >= c.support2) return;
-        const bool fluid_b = in.type[b] == FLUID;
-        if (!fluid_a && !fluid_b) return;
-        const float dx = (float)(xa - in.x[b]), dz = (float)(za - in.z[b]);
-        add_pair(dx, dz, dx * dx + dz * dz, sa, in.ns[b], mass_a, mass_of(fluid_b, c),
-                 fluid_a && fluid_b, c, sums, unused);
-    };
+    auto visit = [&](uint32_t b) { origin.add(b, in, c, sums, unused); };
     for_each_candidate(g, (int)(in.cell[a] % g.nx), (int)(in.cell[a] / g.nx), visit);
-    const double force2 = finish_particle(a, sums, fluid_a, c, out);
-    return {force2, fluid_a ? (double)sums.visc_max : 0.0};
+    const double force2 = finish_particle(a, sums, origin.fluid, c, out);
+    return {force2, origin.fluid ? (double)sums.visc_max : 0.0};
 }
 
 // Where the CPU's pass sums: per particle, the acceleration, density rate and (with the
@@ -105,40 +119,25 @@ struct SumsView {
 // where the fluid particle sees them).
 inline float interact_forward(uint32_t a, const InteractionView& in, const CellView& g,
                               const PairConstants& c, const SumsView& acc) {
-    const double xa = in.x[a], za = in.z[a];
-    const float xfa = in.xf[a], zfa = in.zf[a];
-    const NeighbourState sa = in.ns[a];
-    const bool fluid_a = in.type[a] == FLUID;
-    const float mass_a = mass_of(fluid_a, c);
+    const PairOrigin origin(a, in, c);
     const bool kgc = c.gradient_correction == GRADIENT_KGC;
-    PairSums sums{};
-    auto visit = [&](uint32_t b) {
-        const float fx = xfa - in.xf[b], fz = zfa - in.zf[b];
-        if (fx * fx + fz * fz >= c.support2) return;
-        const bool fluid_b = in.type[b] == FLUID;
-        if (!fluid_a && !fluid_b) return;
-        const float dx = (float)(xa - in.x[b]), dz = (float)(za - in.z[b]);
-        PairSums sb{};
-        add_pair(dx, dz, dx * dx + dz * dz, sa, in.ns[b], mass_a, mass_of(fluid_b, c),
-                 fluid_a && fluid_b, c, sums, sb);
-        acc.ax[b] += sb.ax;
-        acc.az[b] += sb.az;
-        acc.drho[b] += sb.drho;
+    auto add_to = [&](uint32_t i, const PairSums& s) {
+        acc.ax[i] += s.ax;
+        acc.az[i] += s.az;
+        acc.drho[i] += s.drho;
         if (kgc) {
-            acc.mxx[b] += sb.m.mxx;
-            acc.mxz[b] += sb.m.mxz;
-            acc.mzz[b] += sb.m.mzz;
+            acc.mxx[i] += s.m.mxx;
+            acc.mxz[i] += s.m.mxz;
+            acc.mzz[i] += s.m.mzz;
         }
     };
+    PairSums sums{};
+    auto visit = [&](uint32_t b) {
+        PairSums sb{};
+        if (origin.add(b, in, c, sums, sb)) add_to(b, sb);
+    };
     for_each_forward_candidate(g, a, (int)(in.cell[a] % g.nx), (int)(in.cell[a] / g.nx), visit);
-    acc.ax[a] += sums.ax;
-    acc.az[a] += sums.az;
-    acc.drho[a] += sums.drho;
-    if (kgc) {
-        acc.mxx[a] += sums.m.mxx;
-        acc.mxz[a] += sums.m.mxz;
-        acc.mzz[a] += sums.m.mzz;
-    }
+    add_to(a, sums);
     return sums.visc_max;
 }
 

@@ -124,6 +124,75 @@ def swash(dp: float) -> tuple[dict, dict]:
                        {"name": "g12", "kind": "elevation", "x": 12.0}]}, {"window": window}
 
 
+# The structure comparison: a short foreshore (0.5 m deep to x = 3 m, 1:25 up to 0.2 m deep at
+# 10.5 m, flat to a vertical wall at 12 m whose crest is 0.06 m above still water, a dry basin
+# behind it) under regular waves H 0.07 m, T 1.5 s, Stokes 2nd order from x = 0; short enough
+# that SPH over all of it is affordable at the hybrid's dp.
+FORESHORE = [[-0.6, -0.5], [3.0, -0.5], [10.5, -0.2], [14.0, -0.2]]
+WALL_X, WALL_CREST = 12.0, 0.06
+STRUCTURE_WAVE = Condition("foreshore", 0.07, 1.5, 0.5)
+STRUCTURE_COUPLING = 8.0  # 0.30 m deep
+
+
+def foreshore_depth(x: float) -> float:
+    xs, zs = np.asarray(FORESHORE).T
+    return float(-np.interp(x, xs, zs))
+
+
+def structure(dp: float, method: str, all_sph: bool, periods: int = 8) -> tuple[dict, dict]:
+    """(case, analysis window) of the hybrid or of SPH alone (a piston at x = 0 with AWAS)
+    on the foreshore with the wall; the window starts two periods after the ramped wave front
+    (travelling at the local linear group velocity) has reached the wall."""
+    c = STRUCTURE_WAVE
+    xs = np.linspace(0.0, WALL_X, 241)
+    cg = [Condition("local", c.height, c.period, foreshore_depth(x)).group_velocity for x in xs]
+    travel = float(np.trapezoid(1.0 / np.asarray(cg), xs))
+    start = c.ramp + travel + 2 * c.period
+    window = (start, start + periods * c.period)
+    data = {"numerics": {"dp": dp, "tmax": window[1], **NUMERICS}, "output": OUTPUT,
+            "domain": {"bathymetry": FORESHORE, "x_min": 0.0, "x_max": 14.0, "z_top": 0.3},
+            "structures": [{"name": "wall", "kind": "vertical_wall", "x": WALL_X,
+                            "thickness": 0.1, "crest": WALL_CREST}],
+            "gauges": [{"name": "toe", "kind": "elevation", "x": WALL_X - 0.5},
+                       {"name": "wall_force", "kind": "force", "structure": "wall"},
+                       {"name": "over", "kind": "overtopping", "x": WALL_X + 0.1}]}
+    if all_sph:
+        data["domain"]["x_min"] = FORESHORE[0][0]  # room behind the piston's face at x = 0
+        data.update(title=f"all-SPH structure dp {dp}", solver="sph",
+                    wavemaker={**incident(c), "x": 0.0})
+    else:
+        data.update(title=f"hybrid structure {method} dp {dp}", solver="hybrid",
+                    wave_model={**WAVE_MODEL, "incident": incident(c)},
+                    coupling={"x": STRUCTURE_COUPLING, "method": method})
+    return data, {"window": window}
+
+
+def structure_results(ds: xr.Dataset, window) -> dict:
+    """Per wave period over the window: the overtopping volume, and the peak and impulse (the
+    integral of its positive part) of the wall's horizontal force above the still-water load;
+    their means over the periods, and the volume's total."""
+    t = ds["time"].values
+    period = STRUCTURE_WAVE.period
+    volume = ds["over_volume"].values
+    force = ds["wall_force_fx"].values - 0.5 * 1000.0 * 9.81 * foreshore_depth(WALL_X) ** 2
+    starts = np.arange(window[0], window[1] - 0.5 * period, period)
+    volumes, peaks, impulses = [], [], []
+    for t0 in starts:
+        sel = (t >= t0) & (t <= t0 + period)
+        volumes.append(float(np.interp(t0 + period, t, volume) - np.interp(t0, t, volume)))
+        peaks.append(float(force[sel].max()))
+        impulses.append(float(np.trapezoid(np.maximum(force[sel], 0.0), t[sel])))
+    return {"window": list(window), "waves": len(starts),
+            "overtopping_total": float(sum(volumes)),
+            "overtopping_per_wave": float(np.mean(volumes)),
+            "force_peak_mean": float(np.mean(peaks)), "force_peak_max": float(np.max(peaks)),
+            "impulse_mean": float(np.mean(impulses)),
+            "per_wave": {"overtopping": np.round(volumes, 6).tolist(),
+                         "force_peak": np.round(peaks, 2).tolist(),
+                         "impulse": np.round(impulses, 3).tolist()},
+            "toe_height": mean_height(t, ds["toe_eta"].values, window)}
+
+
 def run(data: dict, name: str, threads: int | None) -> tuple[dict, Path]:
     run_dir = HERE / "runs" / name
     return run_to_end(validate_case(data), run_dir, threads), run_dir
@@ -151,10 +220,11 @@ def against(ds: xr.Dataset, ref: xr.Dataset, names: list[str], window) -> dict:
 
 def main() -> None:
     ap = argparse.ArgumentParser()
-    ap.add_argument("kind", choices=["propagation", "wall", "swash"])
+    ap.add_argument("kind", choices=["propagation", "wall", "swash", "structure"])
     ap.add_argument("condition", choices=sorted(CONDITIONS))
     ap.add_argument("--method", choices=["source", "piston"], default="source")
     ap.add_argument("--no-awas", action="store_true")
+    ap.add_argument("--all-sph", action="store_true", help="structure: SPH over the whole flume")
     ap.add_argument("--dp", type=float, default=0.04)
     ap.add_argument("--threads", type=int, default=None)
     a = ap.parse_args()
@@ -162,6 +232,8 @@ def main() -> None:
     name = f"{a.kind}_{c.name}_{a.method}_dp{a.dp:g}" + ("_noawas" if a.no_awas else "")
     if a.kind == "swash":
         name = f"swash_dp{a.dp:g}"
+    if a.kind == "structure":
+        name = f"structure_{'all_sph' if a.all_sph else a.method}_dp{a.dp:g}"
     out = {"name": name, "dp": a.dp, "H/dp": c.height / a.dp}
     if a.kind == "propagation":
         data, alone, info = propagation(c, a.dp, a.method)
@@ -171,6 +243,11 @@ def main() -> None:
         out["gauges"] = against(ds, gauges_of(HERE / "runs" / f"alone_{c.name}"),
                                 ["g1_eta", "g2_eta"], info["window"])
         out["window"] = info["window"]
+    elif a.kind == "structure":
+        data, info = structure(a.dp, a.method, a.all_sph)
+        summary, run_dir = run(data, name, a.threads)
+        out["H/dp"] = STRUCTURE_WAVE.height / a.dp
+        out.update(structure_results(gauges_of(run_dir), info["window"]))
     elif a.kind == "swash":
         data, info = swash(a.dp)
         summary, run_dir = run(data, name, a.threads)
@@ -190,10 +267,11 @@ def main() -> None:
                    ratio=(hrr / hr).round(3).tolist(), ratio_mean=float(np.mean(hrr / hr)),
                    envelope_ratio=float(hrr.max() / hr.max()))
     d = summary["details"]
+    sph = d.get("sph", d)
     out.update(wall_seconds=summary["wall_seconds"], sph_steps=summary["steps"],
                sph_particles=summary["work_units"],
-               sph_fluid_particles=d["sph"]["fluid_particles"],
-               wave_model_wall_seconds=(d["wave_model"] or {}).get("wall_seconds"))
+               sph_fluid_particles=sph.get("fluid_particles"),
+               wave_model_wall_seconds=(d.get("wave_model") or {}).get("wall_seconds"))
     (HERE / "results").mkdir(exist_ok=True)
     (HERE / "results" / f"{name}.json").write_text(json.dumps(out, indent=1))
     print(json.dumps(out, indent=1))
