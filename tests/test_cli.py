@@ -1,8 +1,9 @@
 """The command line: init writes a case, check reports it, run writes a run, bad input exits 2."""
 
+import tomllib
+
 import numpy as np
 import pytest
-import tomllib
 from typer.testing import CliRunner
 
 from hybridflume.cli import TEMPLATES, app

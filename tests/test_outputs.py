@@ -1,10 +1,10 @@
 """The run directory: resolved case, VTK snapshots, ParaView series, NetCDF gauges, log."""
 
 import json
+import tomllib
 
 import numpy as np
 import pytest
-import tomllib
 import xarray as xr
 
 from hybridflume.case.schema import Numerics, validate_case

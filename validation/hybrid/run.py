@@ -25,13 +25,15 @@ from __future__ import annotations
 import argparse
 import json
 import sys
+import tomllib
+from importlib.resources import files
 from pathlib import Path
 
 import numpy as np
 import xarray as xr
 
 from hybridflume.case.schema import validate_case
-from hybridflume.runs import run_to_end
+from hybridflume.runs import open_run, run_to_end
 
 HERE = Path(__file__).parent
 sys.path.insert(0, str(HERE.parent / "source_generation"))
@@ -125,11 +127,12 @@ def swash(dp: float) -> tuple[dict, dict]:
 
 
 # The structure comparison: a short foreshore (0.5 m deep to x = 3 m, 1:25 up to 0.2 m deep at
-# 10.5 m, flat to a vertical wall at 12 m whose crest is 0.06 m above still water, a dry basin
+# 10.5 m, flat to a vertical wall at 12 m whose crest is 0.04 m above still water, a dry basin
 # behind it) under regular waves H 0.07 m, T 1.5 s, Stokes 2nd order from x = 0; short enough
 # that SPH over all of it is affordable at the hybrid's dp.
 FORESHORE = [[-0.6, -0.5], [3.0, -0.5], [10.5, -0.2], [14.0, -0.2]]
-WALL_X, WALL_CREST = 12.0, 0.06
+WALL_X, WALL_CREST = 12.0, 0.04
+WAVE_GAUGES = (9.5, 10.5, 11.0, 11.95)  # SPH's part in both runs; the last at the wall's face
 STRUCTURE_WAVE = Condition("foreshore", 0.07, 1.5, 0.5)
 STRUCTURE_COUPLING = 8.0  # 0.30 m deep
 
@@ -153,13 +156,14 @@ def structure(dp: float, method: str, all_sph: bool, periods: int = 8) -> tuple[
             "domain": {"bathymetry": FORESHORE, "x_min": 0.0, "x_max": 14.0, "z_top": 0.3},
             "structures": [{"name": "wall", "kind": "vertical_wall", "x": WALL_X,
                             "thickness": 0.1, "crest": WALL_CREST}],
-            "gauges": [{"name": "toe", "kind": "elevation", "x": WALL_X - 0.5},
-                       {"name": "wall_force", "kind": "force", "structure": "wall"},
+            "gauges": [{"name": f"x{x:g}".replace(".", "_"), "kind": "elevation", "x": x}
+                       for x in WAVE_GAUGES]
+            + [{"name": "wall_force", "kind": "force", "structure": "wall"},
                        {"name": "over", "kind": "overtopping", "x": WALL_X + 0.1}]}
     if all_sph:
         data["domain"]["x_min"] = FORESHORE[0][0]  # room behind the piston's face at x = 0
         data.update(title=f"all-SPH structure dp {dp}", solver="sph",
-                    wavemaker={**incident(c), "x": 0.0})
+                    wavemaker={**incident(c), "x": 0.0, "awas": True})
     else:
         data.update(title=f"hybrid structure {method} dp {dp}", solver="hybrid",
                     wave_model={**WAVE_MODEL, "incident": incident(c)},
@@ -190,7 +194,49 @@ def structure_results(ds: xr.Dataset, window) -> dict:
             "per_wave": {"overtopping": np.round(volumes, 6).tolist(),
                          "force_peak": np.round(peaks, 2).tolist(),
                          "impulse": np.round(impulses, 3).tolist()},
-            "toe_height": mean_height(t, ds["toe_eta"].values, window)}
+            "heights": {name: mean_height(t, ds[name].values, window)
+                        for name in ds.data_vars if name.startswith("x")}}
+
+
+def template_cost(steps: int, threads: int | None) -> dict:
+    """The >= 50 m example, the template dike_foreshore_hybrid: the hybrid (the wave model over
+    its whole tmax, then `steps` SPH steps) and the same flume in SPH alone (a piston at x = 0
+    making the same sea, AWAS on, 1 m of room behind it) for as many steps; each one's
+    measured ns per particle-step and mean dt of those steps, extrapolated to tmax. The set-up
+    (geometry, the first pass) is outside the steps' time."""
+    template = tomllib.loads((files("hybridflume.examples") / "dike_foreshore_hybrid.toml")
+                             .read_text())
+    template["output"]["snapshot_interval"] = 1000.0
+    alone = {k: v for k, v in template.items() if k not in ("coupling", "wave_model")}
+    alone.update(solver="sph", title="all-SPH: the template's flume",
+                 domain={**template["domain"], "x_min": -1.0,
+                         "bathymetry": [[-1.0, template["domain"]["bathymetry"][0][1]],
+                                        *template["domain"]["bathymetry"]]},
+                 wavemaker={"type": "irregular", "x": 0.0,
+                            **{k: v for k, v in template["wave_model"]["incident"].items()
+                               if k != "type"}})
+    tmax = template["numerics"]["tmax"]
+    out = {}
+    for name, data in (("hybrid", template), ("all_sph", alone)):
+        run_dir = HERE / "runs" / f"cost_{name}"
+        summary = open_run(validate_case(data), run_dir, overwrite=True,
+                           threads=threads).run(max_steps=steps)
+        sph = summary.details.get("sph", summary.details)
+        with xr.open_dataset((run_dir / "sph" if name == "hybrid" else run_dir) / "gauges.nc") \
+                as ds:
+            reached = float(ds["time"].values[-1])
+        dt = reached / summary.steps
+        particles = summary.work_units
+        seconds = tmax / dt * particles * summary.ns_per_unit_step * 1e-9
+        out[name] = {"particles": particles, "fluid_particles": sph.get("fluid_particles"),
+                     "steps_measured": summary.steps, "mean_dt": dt,
+                     "ns_per_particle_step": summary.ns_per_unit_step,
+                     "steps_to_tmax": tmax / dt, "sph_seconds_to_tmax": seconds}
+        if name == "hybrid":
+            out[name]["wave_model_seconds"] = summary.details["wave_model"]["wall_seconds"]
+    out["ratio"] = out["all_sph"]["sph_seconds_to_tmax"] / (
+        out["hybrid"]["sph_seconds_to_tmax"] + out["hybrid"]["wave_model_seconds"])
+    return out
 
 
 def run(data: dict, name: str, threads: int | None) -> tuple[dict, Path]:
@@ -220,8 +266,9 @@ def against(ds: xr.Dataset, ref: xr.Dataset, names: list[str], window) -> dict:
 
 def main() -> None:
     ap = argparse.ArgumentParser()
-    ap.add_argument("kind", choices=["propagation", "wall", "swash", "structure"])
-    ap.add_argument("condition", choices=sorted(CONDITIONS))
+    ap.add_argument("kind", choices=["propagation", "wall", "swash", "structure", "cost"])
+    ap.add_argument("condition", choices=sorted(CONDITIONS), nargs="?", default="case1")
+    ap.add_argument("--steps", type=int, default=300, help="cost: SPH steps measured")
     ap.add_argument("--method", choices=["source", "piston"], default="source")
     ap.add_argument("--no-awas", action="store_true")
     ap.add_argument("--all-sph", action="store_true", help="structure: SPH over the whole flume")
@@ -235,6 +282,12 @@ def main() -> None:
     if a.kind == "structure":
         name = f"structure_{'all_sph' if a.all_sph else a.method}_dp{a.dp:g}"
     out = {"name": name, "dp": a.dp, "H/dp": c.height / a.dp}
+    if a.kind == "cost":
+        result = {"name": "cost", **template_cost(a.steps, a.threads)}
+        (HERE / "results").mkdir(exist_ok=True)
+        (HERE / "results" / "cost.json").write_text(json.dumps(result, indent=1))
+        print(json.dumps(result, indent=1))
+        return
     if a.kind == "propagation":
         data, alone, info = propagation(c, a.dp, a.method)
         summary, run_dir = run(data, name, a.threads)

@@ -89,7 +89,10 @@ def estimate(case: Case) -> Estimate:
     dp, margin = n.dp, (setup.boundary_layers + 1) * n.dp
     height = setup.z_top - min(setup.bed_z) + 2 * margin
     nodes = (length + 2 * margin) / dp * height / dp
-    particles = _water_area(case) / dp**2 + 2 * (length + height) * setup.boundary_layers / dp
+    # Boundary rows under the bed and in the end walls; the tank has no lid (counting one
+    # put the template flume's all-SPH estimate 18 % above its set-up).
+    walls = length + len(d.walls) * height
+    particles = _water_area(case) / dp**2 + walls * setup.boundary_layers / dp
     c0 = sound_speed(case, depth)
     steps = n.tmax / (n.cflnumber * setup.h / c0)
     return Estimate(particles, "particles",
