@@ -143,11 +143,17 @@ Engine::PassMax Engine::interact(bool gather) {
     const ParticleView v = view_of(s_);
     const double gx0 = grid_.x0, gz0 = grid_.z0;
     const Params p = p_;
+    // The pair-once pass adds into ax, az, drho and (with the correction) into M, kept where B
+    // is: they start at zero, each set once B is packed into the neighbour state.
+    const bool zero_sums = !gather;
+    const bool zero_m = zero_sums && p.gradient_correction == GRADIENT_KGC;
 #pragma omp parallel for schedule(static)
     for (long i = 0; i < n; ++i) {
         nstate_[i] = pack_neighbour_state(v, i, p);
         xf_[i] = (float)(s_.x[i] - gx0);
         zf_[i] = (float)(s_.z[i] - gz0);
+        if (zero_sums) v.ax[i] = v.az[i] = v.drho[i] = 0.0f;
+        if (zero_m) v.bxx[i] = v.bxz[i] = v.bzz[i] = 0.0f;
     }
 
     const InteractionView in{s_.x.data(), s_.z.data(), xf_.data(), zf_.data(),
@@ -165,17 +171,7 @@ Engine::PassMax Engine::interact(bool gather) {
         return {std::sqrt(force2_max), visc_max};
     }
 
-    // Each pair once. The sums start at zero; M is summed where B is kept (B was packed into
-    // the neighbour state above and is set again from M at the end).
-    const bool kgc = c.gradient_correction == GRADIENT_KGC;
-    std::fill(s_.ax.begin(), s_.ax.end(), 0.0f);
-    std::fill(s_.az.begin(), s_.az.end(), 0.0f);
-    std::fill(s_.drho.begin(), s_.drho.end(), 0.0f);
-    if (kgc) {
-        std::fill(s_.bxx.begin(), s_.bxx.end(), 0.0f);
-        std::fill(s_.bxz.begin(), s_.bxz.end(), 0.0f);
-        std::fill(s_.bzz.begin(), s_.bzz.end(), 0.0f);
-    }
+    // Each pair once, into the zeroed sums; B is set again from M at the end.
     const SumsView acc{s_.ax.data(), s_.az.data(), s_.drho.data(),
                        s_.bxx.data(), s_.bxz.data(), s_.bzz.data()};
     // A particle's pairs reach from one column left to one right of its own, so blocks of

@@ -159,7 +159,7 @@ def structure(dp: float, method: str, all_sph: bool, periods: int = 8) -> tuple[
             "gauges": [{"name": f"x{x:g}".replace(".", "_"), "kind": "elevation", "x": x}
                        for x in WAVE_GAUGES]
             + [{"name": "wall_force", "kind": "force", "structure": "wall"},
-                       {"name": "over", "kind": "overtopping", "x": WALL_X + 0.1}]}
+               {"name": "over", "kind": "overtopping", "x": WALL_X + 0.1}]}
     if all_sph:
         data["domain"]["x_min"] = FORESHORE[0][0]  # room behind the piston's face at x = 0
         data.update(title=f"all-SPH structure dp {dp}", solver="sph",
@@ -222,10 +222,7 @@ def template_cost(steps: int, threads: int | None) -> dict:
         summary = open_run(validate_case(data), run_dir, overwrite=True,
                            threads=threads).run(max_steps=steps)
         sph = summary.details.get("sph", summary.details)
-        with xr.open_dataset((run_dir / "sph" if name == "hybrid" else run_dir) / "gauges.nc") \
-                as ds:
-            reached = float(ds["time"].values[-1])
-        dt = reached / summary.steps
+        dt = float(gauges_of(run_dir)["time"].values[-1]) / summary.steps
         particles = summary.work_units
         seconds = tmax / dt * particles * summary.ns_per_unit_step * 1e-9
         out[name] = {"particles": particles, "fluid_particles": sph.get("fluid_particles"),
