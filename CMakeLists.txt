@@ -18,7 +18,8 @@ nanobind_add_module(_core NB_STATIC cpp/bindings.cpp cpp/sph/engine.cpp
                     cpp/waves2dv/model.cpp)
 target_include_directories(_core PRIVATE cpp)
 target_link_libraries(_core PRIVATE OpenMP::OpenMP_CXX)
-# -O3 without -march=native: the wheel must run on any x86-64. No -ffast-math: the removal of
+# -O3 without -march=native: the wheel must run on any x86-64 (the pair loop has its own AVX2
+# clone, chosen at run time: engine.cpp). No -ffast-math: the removal of
 # non-finite particles relies on std::isfinite.
 target_compile_options(_core PRIVATE -O3 -fno-math-errno -Wall -Wextra)
 

@@ -137,6 +137,46 @@ void Engine::sort() {
     zf_.resize(kept);
 }
 
+// A particle's pairs reach from one column left to one right of its own, so blocks of
+// BLOCK_COLUMNS >= 2 columns two blocks apart never add to the same particle.
+constexpr int BLOCK_COLUMNS = 4;
+
+// The pair-once pass over the particles of column block k; returns the largest viscous term.
+static inline float interact_block(int k, const InteractionView& in, const CellView& g,
+                                   const PairConstants& c, const SumsView& acc) {
+    const int c0 = k * BLOCK_COLUMNS, c1 = std::min(c0 + BLOCK_COLUMNS, g.nx);
+    float visc = 0.0f;
+    for (int row = 0; row < g.nz; ++row) {
+        const uint32_t a1 = g.begin[row * g.nx + c1];
+        for (uint32_t a = g.begin[row * g.nx + c0]; a < a1; ++a)
+            visc = std::max(visc, interact_forward(a, in, g, c, acc));
+    }
+    return visc;
+}
+
+// The same compiled for AVX2 and FMA, with the pair physics inlined into it (flatten), run
+// where the CPU has them (checked once): the pass is about 1.2x faster so (benchmarks/README.md,
+// Wave #1 at one thread) and the package still runs on any x86-64. Fused multiply-adds round
+// differently, at float rounding per pair.
+#if defined(__GNUC__) && defined(__x86_64__)
+__attribute__((target("avx2,fma"), flatten)) static float interact_block_avx2(
+    int k, const InteractionView& in, const CellView& g, const PairConstants& c,
+    const SumsView& acc) {
+    return interact_block(k, in, g, c, acc);
+}
+
+using BlockPass = float (*)(int, const InteractionView&, const CellView&, const PairConstants&,
+                            const SumsView&);
+
+static BlockPass block_pass_for_this_cpu() {
+    __builtin_cpu_init();
+    const bool avx2_fma = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
+    return avx2_fma ? interact_block_avx2 : interact_block;
+}
+#else
+static BlockPass block_pass_for_this_cpu() { return interact_block; }
+#endif
+
 Engine::PassMax Engine::interact(bool gather) {
     const long n = (long)s_.size();
     const PairConstants c = make_pair_constants(p_);
@@ -174,23 +214,16 @@ Engine::PassMax Engine::interact(bool gather) {
     // Each pair once, into the zeroed sums; B is set again from M at the end.
     const SumsView acc{s_.ax.data(), s_.az.data(), s_.drho.data(),
                        s_.bxx.data(), s_.bxz.data(), s_.bzz.data()};
-    // A particle's pairs reach from one column left to one right of its own, so blocks of
-    // BLOCK_COLUMNS >= 2 columns two blocks apart never add to the same particle: the even
+    // Blocks two apart never add to the same particle (interact_block): the even
     // blocks run in parallel, then the odd ones (dynamic scheduling, DESIGN.md section 3). Each
     // block runs in one thread in a fixed order, so the sums do not depend on the threads.
-    constexpr int BLOCK_COLUMNS = 4;
     const int nblocks = (g.nx + BLOCK_COLUMNS - 1) / BLOCK_COLUMNS;
     float visc_pairs = 0.0f;
+    static const BlockPass block_pass = block_pass_for_this_cpu();
     for (int colour = 0; colour < 2; ++colour) {
 #pragma omp parallel for schedule(dynamic, 1) reduction(max : visc_pairs)
-        for (int k = colour; k < nblocks; k += 2) {
-            const int c0 = k * BLOCK_COLUMNS, c1 = std::min(c0 + BLOCK_COLUMNS, g.nx);
-            for (int row = 0; row < g.nz; ++row) {
-                const uint32_t a1 = g.begin[row * g.nx + c1];
-                for (uint32_t a = g.begin[row * g.nx + c0]; a < a1; ++a)
-                    visc_pairs = std::max(visc_pairs, interact_forward(a, in, g, c, acc));
-            }
-        }
+        for (int k = colour; k < nblocks; k += 2)
+            visc_pairs = std::max(visc_pairs, block_pass(k, in, g, c, acc));
     }
 #pragma omp parallel for schedule(static) reduction(max : force2_max)
     for (long a = 0; a < n; ++a) {
