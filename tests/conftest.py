@@ -106,12 +106,13 @@ def wave1_case(dp=0.04, tmax=16.0, **options) -> dict:
 
 def small_dike_case(tmax=6.0):
     """A short flume: piston, regular waves H = 0.13 m, T = 1.2 s on d = 0.3 m, a 1:2 dike whose
-    crest, 0.15 m wide, is 0.01 m above the still water (so waves overtop), dry behind, three
-    gauges in front of it, a run-up gauge up the face to the crest's landward edge. The
-    overtopping section is that edge too: what crosses it
-    falls into the dry basin behind and stays, so the volume beyond it only grows, as in a
-    flume's overtopping tank (at the seaward edge it would count the water on the crest, which
-    flows back)."""
+    crest, 0.17 m wide, is at the still water level (zero freeboard, so waves overtop; a crest
+    0.01 m above it would stand there too on this lattice, whose faces are whole dp from the
+    still water level), dry behind, three gauges in front of it, a run-up gauge up the face to
+    the crest's landward edge (x = 2.97 m). The overtopping section is that edge too: what
+    crosses it falls into the dry basin behind and stays, so the volume beyond it only grows, as
+    in a flume's overtopping tank (at the seaward edge it would count the water on the crest,
+    which flows back)."""
     return {
         "title": "small dike flume",
         "numerics": {"dp": 0.03, "tmax": tmax},
@@ -122,7 +123,7 @@ def small_dike_case(tmax=6.0):
         "wavemaker": {"type": "regular", "x": 0.0, "height": 0.13, "period": 1.2,
                       "ramp_time": 1.2},
         "structures": [{"name": "dike", "kind": "dike", "toe_x": 2.2, "slope": 2.0,
-                        "crest": 0.01, "crest_width": 0.15}],
+                        "crest": 0.0, "crest_width": 0.17}],
         "gauges": [{"name": f"wg{i}", "kind": "elevation", "x": x}
                    for i, x in enumerate((0.6, 0.9, 1.35), start=1)]
         + [{"name": "dike_force", "kind": "force", "structure": "dike"},

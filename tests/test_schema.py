@@ -172,3 +172,29 @@ def test_sph_case_needs_dp():
     data = tank_case()
     del data["numerics"]["dp"]
     assert "numerics.dp: Field required for solver = 'sph'" in _error(data)
+
+
+def test_a_crest_the_lattice_moves_warns_with_the_level_it_stands_at():
+    """Faces of solids lie whole dp from the still water level: a 0.04 m freeboard stands at
+    0.05 m at dp 0.025 m (25 % higher: a warning naming both), 0.06 m at dp 0.03 m as given
+    (none). The level in the line is the lattice's own, read off the built particles."""
+    from hybridflume.case.geometry import build_particles
+    from hybridflume.case.setup import geometric_setup
+
+    def dike(crest, dp):
+        data = small_dike_case()
+        data["numerics"]["dp"] = dp
+        data["structures"][0]["crest"] = crest
+        return data
+
+    with pytest.warns(CaseWarning, match=r"'dike': its crest at z = 0.04 m stands at 0.05 m on "
+                                         r"the particle lattice .* refine dp"):
+        case = validate_case(dike(0.04, 0.025))
+    particles = build_particles(case, geometric_setup(case))
+    assert particles.z[particles.tag == 1].max() + 0.025 / 2 == pytest.approx(0.05)
+    with pytest.warns(CaseWarning, match=r"crest at z = -0.05 m stands at -0.06 m"):
+        validate_case(dike(-0.05, 0.03))
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        validate_case(dike(0.06, 0.03))
+        validate_case(dike(0.062, 0.03))        # within a tenth of the freeboard

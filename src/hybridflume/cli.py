@@ -97,7 +97,7 @@ def check(case_path: Annotated[Path, typer.Argument(metavar="CASE")]) -> None:
             ("estimated steps", f"{steps:,.0f} to tmax = {n.tmax:g} s"),
             ("estimated run time", f"{_duration(seconds)} on {threads} threads, at {ns:.0f} ns "
              f"per particle-step measured now on this machine ({PROBE_SECONDS:g} s probe)"),
-            ("estimated memory", f"{memory / 1e6:.0f} MB at the peak of the set-up")]
+            ("estimated memory", f"{memory / 1e6:.0f} MB at the peak (the run with its output)")]
     if case.wavemaker is not None:
         rows += _wavemaker_rows(case, setup, case_path)
     if case.source_generation:

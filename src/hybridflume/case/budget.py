@@ -7,9 +7,13 @@ lowest bed to the top, (x_max - x_min + 2 margin) (z_top - z_low + margin) / dp^
 the particles are the water's area / dp^2 plus the boundary's perimeter times its layers.
 Steps: tmax / (cflnumber h / c0), the still-water step. The wave model: (x_max - x_min) / dx
 cells of K layers, steps tmax / (cflnumber dx / sqrt(g d_max)).
-The per-unit costs are measured (benchmarks/README.md): about 150 bytes per lattice node at the
-peak of the build and 200 per particle in the run (maxRSS 180 MB at 409,552 particles), 420 ns
-per particle-step and 1.1e7 cell-layer-steps per second on 2 cores.
+Memory is the process's own (the interpreter and its libraries) plus the larger of the build's
+peak and the run's: the build comes first and is freed before the run allocates the engine.
+The per-unit costs are measured (benchmarks/README.md, "Memory"): the build's peak 56 bytes per
+lattice node; the run 181-189 bytes per particle in the engine and its arrays, 490-526 with
+its output (snapshots and checkpoints written: maxRSS 1,033 MB at 1.67 million particles and
+3,395 MB at 6.61 million, 156 MB of it the process's own); 420 ns per particle-step and 1.1e7
+cell-layer-steps per second on 2 cores.
 """
 
 from __future__ import annotations
@@ -21,8 +25,9 @@ import numpy as np
 
 from .schema import Case
 
-BYTES_PER_LATTICE_NODE = 150
-BYTES_PER_PARTICLE = 200
+PROCESS_BYTES = 2.0e8
+BYTES_PER_LATTICE_NODE = 60
+BYTES_PER_PARTICLE = 550
 BYTES_PER_CELL_LAYER = 400
 NS_PER_PARTICLE_STEP = 420.0
 CELL_LAYER_STEPS_PER_SECOND = 1.1e7
@@ -36,7 +41,7 @@ class Estimate:
 
     units: float          # particles, or cells x layers
     unit: str             # "particles" or "cell-layers"
-    memory_bytes: float
+    memory_bytes: float   # PROCESS_BYTES included
     steps: float
     seconds: float
     resolution: str       # "numerics.dp" or "wave_model.dx", what scales the cost
@@ -83,7 +88,8 @@ def estimate(case: Case) -> Estimate:
         s = case.wave_model
         cell_layers = length / s.dx * s.layers
         steps = n.tmax / (s.cflnumber * s.dx / np.sqrt(n.gravity * depth))
-        return Estimate(cell_layers, "cell-layers", cell_layers * BYTES_PER_CELL_LAYER, steps,
+        return Estimate(cell_layers, "cell-layers",
+                        PROCESS_BYTES + cell_layers * BYTES_PER_CELL_LAYER, steps,
                         steps * cell_layers / CELL_LAYER_STEPS_PER_SECOND, "wave_model.dx",
                         s.dx, 1)
     dp, margin = n.dp, (setup.boundary_layers + 1) * n.dp
@@ -96,7 +102,8 @@ def estimate(case: Case) -> Estimate:
     c0 = sound_speed(case, depth)
     steps = n.tmax / (n.cflnumber * setup.h / c0)
     return Estimate(particles, "particles",
-                    nodes * BYTES_PER_LATTICE_NODE + particles * BYTES_PER_PARTICLE, steps,
+                    PROCESS_BYTES + max(nodes * BYTES_PER_LATTICE_NODE,
+                                        particles * BYTES_PER_PARTICLE), steps,
                     steps * particles * NS_PER_PARTICLE_STEP * 1e-9, "numerics.dp", dp, 2)
 
 
@@ -119,7 +126,9 @@ def budget_problems(case: Case, force: bool = False) -> list[str]:
     problems = []
     limit = MEMORY_SHARE * available_memory()
     if e.memory_bytes > limit:
-        fit = e.spacing * (e.memory_bytes / limit) ** (1 / e.dimensions)
+        # What the case allocates scales as spacing^-dims; the process's own share does not.
+        share = max(limit - PROCESS_BYTES, 1.0)
+        fit = e.spacing * ((e.memory_bytes - PROCESS_BYTES) / share) ** (1 / e.dimensions)
         problems.append(
             f"{e.resolution} = {e.spacing:g}: about {e.units:.3g} {e.unit} needing "
             f"{e.memory_bytes / 1e9:.3g} GB, beyond the {limit / 1e9:.3g} GB this machine has "

@@ -14,7 +14,9 @@ raised with the schema's own (`schema.validate_case`), before anything is built 
   checked with the deep-water length g T^2 / (2 pi) (the shortest at any depth), so a period
   too short gets this line and no overflow of the dispersion relation;
 - dtmin below h / c0 (a Courant number of 1), with a warning above cflnumber h / c0 (every
-  step then at the floor).
+  step then at the floor);
+- a warning where the particle lattice moves a structure's crest level by more than a tenth of
+  its freeboard.
 """
 
 from __future__ import annotations
@@ -39,6 +41,7 @@ def case_problems(case: Case) -> list[str]:
     problems += _wave_problems(case)
     if case.solver == "sph":
         problems += _solid_problems(case, setup) + _dtmin_problems(case, setup)
+        _warn_of_crests_on_the_lattice(case)
     elif case.solver == "hybrid":
         problems += _hybrid_problems(case)
     elif case.wave_model is not None:
@@ -169,6 +172,39 @@ def _solid_problems(case: Case, setup) -> list[str]:
                                 f"or behind the piston face (x = {setup.piston_x:g}); move it "
                                 "shoreward of the paddle, or the paddle seaward")
     return problems
+
+
+CREST_TOLERANCE = 0.1  # of the freeboard: overtopping falls exponentially with Rc / Hm0
+
+
+def resolved_level(level: float, still_water_level: float, dp: float) -> float:
+    """Where a horizontal face at `level` stands on the particle lattice: the nodes lie at the
+    still water level +- (j + 1/2) dp (geometry.build_particles), a solid node fills dp around
+    it, so the face is the still water level plus a whole number of dp: the top of the highest
+    node below the level."""
+    return still_water_level + dp * np.ceil((level - still_water_level) / dp - 0.5)
+
+
+def _warn_of_crests_on_the_lattice(case: Case) -> None:
+    """A crest (a dike's or wall's, a parapet's top, a polygon's top) that the lattice moves
+    by more than CREST_TOLERANCE of its freeboard: legal, but the overtopping is then that of
+    another structure (a 0.04 m freeboard stands at 0.05 m at dp 0.025 m)."""
+    swl, dp = case.domain.still_water_level, case.numerics.dp
+    for s in case.structures:
+        levels = {"crest": s.crest} if hasattr(s, "crest") else {"top": s.top()}
+        if levels.get("crest", s.top()) != s.top():
+            levels["parapet's top"] = s.top()
+        for what, level in levels.items():
+            freeboard = level - swl
+            moved = resolved_level(level, swl, dp) - level
+            if abs(moved) > max(CREST_TOLERANCE * abs(freeboard), 1e-9):
+                warnings.warn(
+                    f"structures '{s.name}': its {what} at z = {level:g} m stands at "
+                    f"{level + moved:.4g} m on the particle lattice (dp = {dp:g} m; faces lie "
+                    f"whole dp from the still water level), a freeboard of "
+                    f"{freeboard + moved:.4g} m for {freeboard:.4g} m; refine dp or give the "
+                    "level a whole number of dp above the still water", CaseWarning,
+                    stacklevel=3)
 
 
 def _grid_problems(case: Case) -> list[str]:
