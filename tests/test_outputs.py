@@ -38,11 +38,41 @@ def test_gauges_file_is_cf_netcdf_with_every_quantity(run_dir):
     with xr.open_dataset(run_dir / "gauges.nc") as ds:
         assert {"wg_eta", "pb_p", "uv_u", "uv_w", "bed_fx", "bed_fz"} <= set(ds.data_vars)
         assert ds["time"].attrs["units"] == "s" and ds["pb_p"].attrs["units"] == "Pa"
+        assert "standard_name" not in ds["time"].attrs   # CF's "time" needs a reference date
+        assert ds.attrs["Conventions"] == "CF-1.8"
+        assert ds["wg_eta"].attrs["standard_name"] == "sea_surface_height_above_geopotential_datum"
+        assert ds["uv_w"].attrs["standard_name"] == "upward_sea_water_velocity"
+        assert ds["pb_p"].attrs["standard_name"] == "sea_water_pressure_due_to_sea_water"
+        assert "standard_name" not in ds["bed_fx"].attrs                # the table has none
         assert ds["pb_p"].attrs["x"] == 0.2
         t = ds["time"].values
         assert t[0] == 0.0 and t[-1] >= 0.1 - 1e-9 and np.all(np.diff(t) > 0)
         assert len(t) == 11  # every 0.01 s from 0 to 0.1 s
         assert ds["pb_p"].values[-1] == pytest.approx(1000 * 9.81 * 0.18, rel=0.03)
+
+
+def test_a_reference_time_makes_time_a_cf_calendar_time(tmp_path):
+    """With output.reference_time (a TOML date-time or its text) the time is "seconds since" it:
+    xarray decodes dates, the package's own readers still see seconds (analyse runs)."""
+    from datetime import datetime
+
+    from hybridflume.analysis.run_analysis import analyse_run
+
+    data = tank_case(depth=0.2, length=0.4, dp=0.02, tmax=0.05)
+    data["output"] = {"gauge_interval": 0.005, "reference_time": datetime(2026, 1, 5, 6)}
+    data["gauges"] = [{"name": "wg", "kind": "elevation", "x": 0.2}]
+    SPHRun(validate_case(data), tmp_path / "run").run()
+    with xr.open_dataset(tmp_path / "run" / "gauges.nc") as ds:
+        assert ds["time"].attrs["standard_name"] == "time"
+        assert ds["time"].encoding["units"] == "seconds since 2026-01-05 06:00:00"
+        after = (ds["time"].values[1] - np.datetime64("2026-01-05T06:00")) / np.timedelta64(1, "ms")
+        assert 5.0 <= after < 6.0            # the first step at or after the 5 ms sample
+    resolved = tomllib.loads((tmp_path / "run" / "case.resolved.toml").read_text())
+    assert validate_case(resolved).output.reference_time == datetime(2026, 1, 5, 6)
+    result = analyse_run(tmp_path / "run")
+    assert result.summary["window"][1] == pytest.approx(0.05, abs=2e-3)  # seconds, not dates
+    data["output"]["reference_time"] = "2026-01-05 06:00"
+    assert validate_case(data).output.reference_time == datetime(2026, 1, 5, 6)
 
 
 def test_snapshots_and_series(run_dir):

@@ -96,7 +96,7 @@ def analyse_run(run_dir: str | Path, start: float | None = None, end: float | No
     top, run_dir = Path(run_dir), results_dir(run_dir)
     case = load_run_case(run_dir)
     setup = load_run_setup(run_dir, case)
-    with xr.open_dataset(run_dir / GAUGES) as ds:
+    with xr.open_dataset(run_dir / GAUGES, decode_times=False) as ds:
         ds = ds.load()
     t = ds["time"].values
     if len(t) < 8:

@@ -17,6 +17,7 @@ from __future__ import annotations
 
 import tomllib
 import warnings
+from datetime import datetime
 from pathlib import Path
 from typing import Annotated, ClassVar, Literal
 
@@ -109,6 +110,9 @@ class Output(_Strict):
     snapshot_interval: float = Field(0.1, gt=0, description="time between VTK snapshots [s]")
     gauge_interval: float = Field(0.01, gt=0, description="time between gauge samples [s]")
     checkpoint_every: int = Field(2000, ge=1, description="steps between checkpoints")
+    reference_time: datetime | None = Field(
+        None, description="date and time of t = 0 (e.g. 2026-01-05T06:00:00): NetCDF time "
+        "becomes a CF calendar time, seconds since it; without, seconds from the start")
 
 
 class Domain(_Strict):

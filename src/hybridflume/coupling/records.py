@@ -62,7 +62,7 @@ class LayeredRecord:
     @classmethod
     def from_export(cls, path: str | Path) -> LayeredRecord:
         """A hybridflume wave-model export (its depth is in the file)."""
-        with xr.open_dataset(path) as ds:
+        with xr.open_dataset(path, decode_times=False) as ds:  # seconds (io.gauges_nc)
             ds = ds.load()
         return cls(ds, ds["depth"].values)
 

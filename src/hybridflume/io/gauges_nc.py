@@ -4,11 +4,18 @@ The file is NetCDF-3 (64-bit offset) with an unlimited time dimension: each reco
 and the header's record count synced at once, and a file cut off after a sync stays readable
 (HDF5-based NetCDF-4 can be left unreadable by a kill mid-write). xarray opens it as usual.
 On resume the writer continues at the checkpoint's record, overwriting records written after it.
+
+CF-1.8: time is seconds from the start of the run. Without `output.reference_time` it has units
+"s" and no calendar (xarray then reads plain seconds; a calendar time needs a reference the
+flume does not have); with one it is a CF calendar time coordinate, "seconds since" that date.
+Readers of the package open the files with decode_times=False, so both read as seconds.
+Measured quantities carry their CF standard names where the table has one (CF_STANDARD_NAMES).
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass
+from datetime import datetime
 from pathlib import Path
 
 import netCDF4
@@ -16,16 +23,33 @@ import numpy as np
 
 from ..case.schema import Gauge
 
+# CF standard name table (v84): the still water level is the flume's geopotential datum; the
+# pressure is the water's alone (the gauges exclude the atmosphere). Forces, overtopping
+# volumes and run-up levels have none and carry a long_name only.
+CF_STANDARD_NAMES = {"eta": "sea_surface_height_above_geopotential_datum",
+                     "u": "sea_water_x_velocity", "w": "upward_sea_water_velocity",
+                     "p": "sea_water_pressure_due_to_sea_water"}
+
 
 @dataclass
 class GaugeVariable:
     """One recorded series: `{gauge}_{quantity}`, with attributes saying what it measures
-    (:func:`gauge_attrs` for a gauge of the case; a moving body's name)."""
+    (:func:`gauge_attrs` for a gauge of the case; a moving body's name) and its CF standard
+    name, if any."""
 
     name: str
     units: str
     long_name: str
     attrs: dict
+    standard_name: str | None = None
+
+
+def time_attributes(reference_time: datetime | None) -> dict:
+    """The time coordinate's attributes (module docstring)."""
+    if reference_time is None:
+        return {"units": "s", "long_name": "time since the start of the run"}
+    return {"units": f"seconds since {reference_time.isoformat(sep=' ')}",
+            "calendar": "standard", "standard_name": "time", "long_name": "time"}
 
 
 def gauge_attrs(gauge: Gauge) -> dict:
@@ -38,17 +62,20 @@ def gauge_attrs(gauge: Gauge) -> dict:
 class GaugeWriter:
     """Append-only writer of `time` plus one float64 variable per gauge quantity."""
 
-    def __init__(self, path: str | Path, variables: list, attrs: dict, start_record: int = 0):
+    def __init__(self, path: str | Path, variables: list, attrs: dict, start_record: int = 0,
+                 reference_time: datetime | None = None):
         path = Path(path)
         exists = path.exists() and start_record > 0
         self.ds = netCDF4.Dataset(path, "a" if exists else "w", format="NETCDF3_64BIT_OFFSET")
         if not exists:
             self.ds.createDimension("time", None)
             t = self.ds.createVariable("time", "f8", ("time",))
-            t.units, t.long_name, t.standard_name = "s", "simulated time", "time"
+            t.setncatts(time_attributes(reference_time))
             for v in variables:
                 var = self.ds.createVariable(v.name, "f8", ("time",), fill_value=np.nan)
                 var.units, var.long_name = v.units, v.long_name
+                if v.standard_name is not None:
+                    var.standard_name = v.standard_name
                 var.setncatts(v.attrs)
             self.ds.setncatts({k: str(val) for k, val in attrs.items()})
             self.ds.Conventions = "CF-1.8"
@@ -69,12 +96,12 @@ class GaugeWriter:
 class FieldWriter:
     """Fields over the time (unlimited) and fixed dimensions, appended and synced record by
     record: axes are (name, dim, values, units, long_name) of the fixed variables, fields are
-    {name: (dims after time, units, long_name)}. On resume it reopens the file and continues at
-    start_record."""
+    {name: (dims after time, units, long_name[, CF standard name])}. On resume it reopens the
+    file and continues at start_record."""
 
     def __init__(self, path: str | Path, dims: dict[str, int], axes: list[tuple],
                  fields: dict[str, tuple[tuple[str, ...], str, str]], attrs: dict,
-                 start_record: int = 0):
+                 start_record: int = 0, reference_time: datetime | None = None):
         path = Path(path)
         self.record = start_record
         if path.exists() and start_record > 0:
@@ -85,13 +112,15 @@ class FieldWriter:
         for dim, size in dims.items():
             ds.createDimension(dim, size)
         t = ds.createVariable("time", "f8", ("time",))
-        t.units, t.long_name, t.standard_name = "s", "simulated time", "time"
+        t.setncatts(time_attributes(reference_time))
         for name, dim, values, units, long_name in axes:
             var = ds.createVariable(name, "f8", (dim,))
             var[:], var.units, var.long_name = values, units, long_name
-        for name, (field_dims, units, long_name) in fields.items():
+        for name, (field_dims, units, long_name, *standard_name) in fields.items():
             var = ds.createVariable(name, "f8", ("time", *field_dims))
             var.units, var.long_name = units, long_name
+            if standard_name:
+                var.standard_name = standard_name[0]
         ds.setncatts({k: str(v) for k, v in attrs.items()})
         ds.Conventions = "CF-1.8"
 
@@ -107,15 +136,17 @@ class FieldWriter:
 
 
 def profile_writer(path: str | Path, x: np.ndarray, fields: dict[str, tuple[str, str]],
-                   attrs: dict, start_record: int = 0) -> FieldWriter:
-    """Snapshots of fields {name: (units, long_name)} along the flume, (time, x)."""
+                   attrs: dict, start_record: int = 0,
+                   reference_time: datetime | None = None) -> FieldWriter:
+    """Snapshots of fields {name: (units, long_name[, standard name])} along the flume."""
     return FieldWriter(path, {"x": len(x)}, [("x", "x", x, "m", "x along the flume")],
                        {name: (("x",), *meta) for name, meta in fields.items()}, attrs,
-                       start_record)
+                       start_record, reference_time)
 
 
 def kinematics_writer(path: str | Path, x: np.ndarray, depth: np.ndarray, layers: int,
-                      attrs: dict, start_record: int = 0) -> FieldWriter:
+                      attrs: dict, start_record: int = 0,
+                      reference_time: datetime | None = None) -> FieldWriter:
     """The wave model's kinematics export: eta(time, point), u_k(time, point, layer) and
     w(time, point, interface) at points x of still-water depth d, in the structure of
     `io.swash` (layer 1 and interface 0 at the surface)."""
@@ -124,8 +155,9 @@ def kinematics_writer(path: str | Path, x: np.ndarray, depth: np.ndarray, layers
             ("layer", "layer", np.arange(1, layers + 1), "1", "layer (1 = surface)"),
             ("interface", "interface", np.arange(layers + 1), "1",
              "layer interface (0 = surface)")]
-    fields = {"eta": (("point",), "m", "free-surface elevation"),
+    fields = {"eta": (("point",), "m", "free-surface elevation", CF_STANDARD_NAMES["eta"]),
               "u_k": (("point", "layer"), "m s-1", "horizontal velocity of each layer"),
-              "w": (("point", "interface"), "m s-1", "vertical velocity at the interfaces")}
+              "w": (("point", "interface"), "m s-1", "vertical velocity at the interfaces",
+                    CF_STANDARD_NAMES["w"])}
     return FieldWriter(path, {"point": len(x), "layer": layers, "interface": layers + 1}, axes,
-                       fields, attrs, start_record)
+                       fields, attrs, start_record, reference_time)

@@ -93,7 +93,7 @@ def write_report(run_dir: str | Path, out: str | Path | None = None) -> Path:
     setup = load_run_setup(run_dir, case)
     result = analyse_run(run_dir)
     s = result.summary
-    with xr.open_dataset(run_dir / GAUGES) as ds:
+    with xr.open_dataset(run_dir / GAUGES, decode_times=False) as ds:
         gauges = ds.load()
     t_end = float(gauges["time"].values[-1])
     parts = [f"<h1>{html.escape(case.title)}</h1>",
@@ -185,7 +185,7 @@ def _hybrid_section(top: Path) -> str:
     runs = {}
     for name in (HYBRID_WAVE_MODEL, HYBRID_SPH):
         if (top / name / GAUGES).exists():
-            with xr.open_dataset(top / name / GAUGES) as ds:
+            with xr.open_dataset(top / name / GAUGES, decode_times=False) as ds:
                 runs[name] = (load_run_case(top / name), ds.load())
     c = hybrid.coupling
     text = (f"<h2>Hybrid: wave model and SPH</h2><p>{c.method} coupling at x = {c.x:g} m, "

@@ -36,7 +36,7 @@ import numpy as np
 from ..case.geometry import ParticleSet, solid_surface
 from ..case.schema import Case
 from ..case.setup import Setup
-from ..io.gauges_nc import GaugeVariable, gauge_attrs
+from ..io.gauges_nc import CF_STANDARD_NAMES, GaugeVariable, gauge_attrs
 
 FRACTION_SURFACE = 0.5
 FRACTION_WET = 0.1
@@ -85,7 +85,7 @@ class GaugeSet:
         self._tag = {g.name: particles.tag_names.index(g.structure) for g in self.gauges
                      if g.kind == "force"}
         self.variables = [
-            GaugeVariable(f"{g.name}_{q}", u, ln, gauge_attrs(g))
+            GaugeVariable(f"{g.name}_{q}", u, ln, gauge_attrs(g), CF_STANDARD_NAMES.get(q))
             for g in self.gauges for q, u, ln in zip(*QUANTITIES[g.kind], strict=True)]
 
     def sample(self, engine) -> np.ndarray:

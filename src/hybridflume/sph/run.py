@@ -73,7 +73,7 @@ class SPHRun(SolverRun):
                  "case": str(self.run_dir / RESOLVED_CASE)}
         self.writer = GaugeWriter(self.run_dir / GAUGES,
                                   self.gauges.variables + self.model.mover.variables, attrs,
-                                  self.gauge_record)
+                                  self.gauge_record, out.reference_time)
         if self.writer.record == 0:
             # The forces of the initial state (a step would otherwise be their first source).
             engine.evaluate()

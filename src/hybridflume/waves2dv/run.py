@@ -24,6 +24,7 @@ from ..case.setup import resolve_setup
 from ..coupling.records import EXPORT_FILE, interface_profile, mean_preserving_profile
 from ..io.checkpoint import load_checkpoint, save_checkpoint
 from ..io.gauges_nc import (
+    CF_STANDARD_NAMES,
     GaugeVariable,
     GaugeWriter,
     gauge_attrs,
@@ -58,13 +59,16 @@ class WaveModelRun(SolverRun):
         for g in self.gauges:
             if g.kind == "elevation":
                 self.variables.append(GaugeVariable(f"{g.name}_eta", "m",
-                                                    "free-surface elevation", gauge_attrs(g)))
+                                                    "free-surface elevation", gauge_attrs(g),
+                                                    CF_STANDARD_NAMES["eta"]))
             else:
                 self.variables += [
                     GaugeVariable(f"{g.name}_u", "m s-1", "horizontal velocity at the gauge's "
-                                  "z (the layers' mean-preserving profile)", gauge_attrs(g)),
+                                  "z (the layers' mean-preserving profile)", gauge_attrs(g),
+                                  CF_STANDARD_NAMES["u"]),
                     GaugeVariable(f"{g.name}_w", "m s-1", "vertical velocity at the gauge's z "
-                                  "(linear between interfaces)", gauge_attrs(g)),
+                                  "(linear between interfaces)", gauge_attrs(g),
+                                  CF_STANDARD_NAMES["w"]),
                     GaugeVariable(f"{g.name}_u_mean", "m s-1", "depth-averaged velocity",
                                   gauge_attrs(g))]
                 self.variables += [GaugeVariable(f"{g.name}_u_k{k}", "m s-1",
@@ -88,15 +92,16 @@ class WaveModelRun(SolverRun):
             self.counts = [int(c) for c in state["counts"]] + [0] * (3 - len(state["counts"]))
             self.wall_before = float(state["wall_seconds"])
             self.log.info("resumed at t = %.4f s", m.time)
+        reference_time = case.output.reference_time
         self.writer = GaugeWriter(self.run_dir / "gauges.nc", self.variables, attrs,
-                                  self.counts[0])
+                                  self.counts[0], reference_time)
         self.profiles = None
         if s.profile_interval is not None:
             self.profiles = profile_writer(
                 self.run_dir / "profiles.nc", x,
-                {"eta": ("m", "free-surface elevation"), "u": ("m s-1", "depth-averaged "
-                                                                 "velocity at cell centres")},
-                attrs, self.counts[1])
+                {"eta": ("m", "free-surface elevation", CF_STANDARD_NAMES["eta"]),
+                 "u": ("m s-1", "depth-averaged velocity at cell centres")},
+                attrs, self.counts[1], reference_time)
         self.export = None
         if s.export is not None:
             inside = (x >= s.export.x[0]) & (x <= s.export.x[1])
@@ -105,7 +110,8 @@ class WaveModelRun(SolverRun):
                                  f"dx = {s.dx:g} m in it; widen the stretch")
             self._export_cells = np.nonzero(inside)[0]
             self.export = kinematics_writer(self.run_dir / EXPORT_FILE, x[inside],
-                                            depth[inside], s.layers, attrs, self.counts[2])
+                                            depth[inside], s.layers, attrs, self.counts[2],
+                                            reference_time)
         self.log.info("wave model: %d cells of %g m, %d layers, dt <= %.4g s, depth %.3g..%.3g m",
                       len(x), s.dx, s.layers, self.flume.dt_max, depth.min(), depth.max())
 
