@@ -17,7 +17,7 @@ from __future__ import annotations
 
 import tomllib
 import warnings
-from datetime import datetime
+from datetime import date, datetime
 from pathlib import Path
 from typing import Annotated, ClassVar, Literal
 
@@ -113,6 +113,22 @@ class Output(_Strict):
     reference_time: datetime | None = Field(
         None, description="date and time of t = 0 (e.g. 2026-01-05T06:00:00): NetCDF time "
         "becomes a CF calendar time, seconds since it; without, seconds from the start")
+
+    @field_validator("reference_time", mode="before")
+    @classmethod
+    def _a_date(cls, value):
+        # pydantic would take a number as seconds since 1970: a date is wanted, written out.
+        if isinstance(value, str):
+            try:
+                return datetime.fromisoformat(value)
+            except ValueError:
+                pass
+        elif value is None or isinstance(value, datetime):
+            return value
+        elif isinstance(value, date):  # a TOML date: its midnight
+            return datetime(value.year, value.month, value.day)
+        raise ValueError(f"output.reference_time = {value!r}: not a date and time; give t = 0's "
+                         "as a TOML date-time or ISO 8601 text, e.g. 2026-01-05T06:00:00")
 
 
 class Domain(_Strict):
