@@ -211,8 +211,8 @@ def test_an_absorbing_run_records_its_loop_and_resumes_it(tmp_path):
     part.run(max_steps=150)  # killed after the checkpoint of step 100
     open_run(load_run_case(tmp_path / "part"), tmp_path / "part", resume=True,
              threads=1).run()
-    with xr.open_dataset(tmp_path / "whole" / "gauges.nc") as a, \
-            xr.open_dataset(tmp_path / "part" / "gauges.nc") as b:
+    with xr.open_dataset(tmp_path / "whole" / "gauges.nc", decode_times=False) as a, \
+            xr.open_dataset(tmp_path / "part" / "gauges.nc", decode_times=False) as b:
         for name in ("wavemaker_dx", "wavemaker_eta_sph", "wavemaker_eta_target",
                      "wavemaker_u_r", "wavemaker_u_drift"):
             assert name in a and np.all(np.isfinite(a[name].values)), name

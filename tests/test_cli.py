@@ -98,13 +98,13 @@ def test_wave_model_case_runs_into_a_run_directory(tmp_path, monkeypatch):
     (tmp_path / "wc.toml").write_text(text)
     result = runner.invoke(app, ["run", "wc.toml", "-o", "wm"])
     assert result.exit_code == 0, result.output
-    with xr.open_dataset(tmp_path / "wm" / "gauges.nc") as ds:
+    with xr.open_dataset(tmp_path / "wm" / "gauges.nc", decode_times=False) as ds:
         assert {"wg6_0_eta", "u6_5_u", "u6_5_u_k1", "u6_5_u_k2", "u6_5_w_0", "u6_5_w_2"} \
             <= set(ds.data_vars)
         assert np.all(ds["u6_5_w_2"].values == 0.0)    # w at the flat bed
         assert float(ds["time"][-1]) == pytest.approx(2.0, abs=0.01)
     assert "cell-layer-steps/s" in (tmp_path / "wm" / "run.log").read_text()
-    with xr.open_dataset(tmp_path / "wm" / "profiles.nc") as prof:
+    with xr.open_dataset(tmp_path / "wm" / "profiles.nc", decode_times=False) as prof:
         assert prof["eta"].shape == (3, 1400)            # t = 0, 1, 2 s
         np.testing.assert_allclose(prof["time"], [0.0, 1.0, 2.0], atol=1e-9)
 
@@ -135,8 +135,8 @@ def test_wave_model_resume_equals_an_uninterrupted_run(tmp_path, monkeypatch):
     result = runner.invoke(app, ["run", "--resume", str(tmp_path / "cut")])
     assert result.exit_code == 0, result.output
     for name in ("gauges.nc", "profiles.nc"):
-        with xr.open_dataset(tmp_path / "whole" / name) as a, \
-                xr.open_dataset(tmp_path / "cut" / name) as b:
+        with xr.open_dataset(tmp_path / "whole" / name, decode_times=False) as a, \
+                xr.open_dataset(tmp_path / "cut" / name, decode_times=False) as b:
             assert a.sizes == b.sizes
             for var in a.data_vars:
                 np.testing.assert_array_equal(a[var].values, b[var].values, err_msg=var)

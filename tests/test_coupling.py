@@ -199,8 +199,8 @@ def test_hybrid_run_reproduces_the_wave_model_past_the_zone_and_resumes(tmp_path
              "domain": data["domain"], "gauges": gauges,
              "wave_model": {**wave_model, "sponge_width": 0.75 * length}}
     open_run(validate_case(alone), tmp_path / "alone").run()
-    with xr.open_dataset(run_dir / "sph" / GAUGES) as sph, \
-            xr.open_dataset(tmp_path / "alone" / GAUGES) as ref:
+    with xr.open_dataset(run_dir / "sph" / GAUGES, decode_times=False) as sph, \
+            xr.open_dataset(tmp_path / "alone" / GAUGES, decode_times=False) as ref:
         grid = np.arange(*window, 0.02)
         for i in range(len(xs)):
             eta = np.interp(grid, sph["time"].values, sph[f"g{i}_eta"].values)
@@ -233,11 +233,11 @@ def test_hybrid_piston_follows_the_wave_model_s_depth_averaged_velocity(tmp_path
     open_run(validate_case(data), run_dir).run()
     # Independently of `coupling.piston`: the export's layer means, averaged over the layers,
     # linear in x to the face and in time, integrated on a fine grid.
-    with xr.open_dataset(run_dir / "wave_model" / EXPORT_FILE) as rec:
+    with xr.open_dataset(run_dir / "wave_model" / EXPORT_FILE, decode_times=False) as rec:
         times = rec["time"].values
         mean = rec["u_k"].mean("layer").values  # [time, point]
         u_face = np.array([np.interp(3.0, rec["x"].values, row) for row in mean])
-    with xr.open_dataset(run_dir / "sph" / GAUGES) as ds:
+    with xr.open_dataset(run_dir / "sph" / GAUGES, decode_times=False) as ds:
         t, dx = ds["time"].values, ds["wavemaker_dx"].values
     fine = np.arange(0.0, t[-1] + 1e-4, 1e-4)
     u = np.interp(fine, times, u_face)

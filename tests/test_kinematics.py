@@ -231,7 +231,7 @@ def test_a_wave_model_run_exports_kinematics_that_read_back_as_its_gauges(tmp_pa
     record = LayeredRecord.from_export(tmp_path / "run" / "kinematics.nc")
     assert record.layers == 3 and record.x[0] >= 1.5 and record.x[-1] <= 3.0
     assert record.depth_x == pytest.approx(D)
-    with xr.open_dataset(tmp_path / "run" / "gauges.nc") as g:
+    with xr.open_dataset(tmp_path / "run" / "gauges.nc", decode_times=False) as g:
         t, eta = g["time"].values, g["wg_eta"].values
         u_k = np.stack([g[f"vg_u_k{k}"].values for k in (3, 2, 1)], axis=-1)   # bed to top
     np.testing.assert_allclose(record.eta(2.025, t), eta, atol=1e-12)

@@ -35,10 +35,11 @@ def test_resolved_case_reloads_to_the_same_case(run_dir):
 
 
 def test_gauges_file_is_cf_netcdf_with_every_quantity(run_dir):
-    with xr.open_dataset(run_dir / "gauges.nc") as ds:
+    with xr.open_dataset(run_dir / "gauges.nc", decode_times=False) as ds:
         assert {"wg_eta", "pb_p", "uv_u", "uv_w", "bed_fx", "bed_fz"} <= set(ds.data_vars)
-        assert ds["time"].attrs["units"] == "s" and ds["pb_p"].attrs["units"] == "Pa"
-        assert "standard_name" not in ds["time"].attrs   # CF's "time" needs a reference date
+        # CF time: a reference date (by default 1970-01-01, the stored numbers are seconds)
+        assert ds["time"].attrs["units"] == "seconds since 1970-01-01 00:00:00"
+        assert ds["time"].attrs["standard_name"] == "time" and ds["pb_p"].attrs["units"] == "Pa"
         assert ds.attrs["Conventions"] == "CF-1.8"
         assert ds["wg_eta"].attrs["standard_name"] == "sea_surface_height_above_geopotential_datum"
         assert ds["uv_w"].attrs["standard_name"] == "upward_sea_water_velocity"
@@ -51,9 +52,9 @@ def test_gauges_file_is_cf_netcdf_with_every_quantity(run_dir):
         assert ds["pb_p"].values[-1] == pytest.approx(1000 * 9.81 * 0.18, rel=0.03)
 
 
-def test_a_reference_time_makes_time_a_cf_calendar_time(tmp_path):
+def test_a_reference_time_is_the_date_of_t_0(tmp_path):
     """With output.reference_time (a TOML date-time or its text) the time is "seconds since" it:
-    xarray decodes dates, the package's own readers still see seconds (analyse runs)."""
+    xarray decodes the dates, the package's own readers still see seconds (analyse runs)."""
     from datetime import datetime
 
     from hybridflume.analysis.run_analysis import analyse_run
@@ -63,7 +64,6 @@ def test_a_reference_time_makes_time_a_cf_calendar_time(tmp_path):
     data["gauges"] = [{"name": "wg", "kind": "elevation", "x": 0.2}]
     SPHRun(validate_case(data), tmp_path / "run").run()
     with xr.open_dataset(tmp_path / "run" / "gauges.nc") as ds:
-        assert ds["time"].attrs["standard_name"] == "time"
         assert ds["time"].encoding["units"] == "seconds since 2026-01-05 06:00:00"
         after = (ds["time"].values[1] - np.datetime64("2026-01-05T06:00")) / np.timedelta64(1, "ms")
         assert 5.0 <= after < 6.0            # the first step at or after the 5 ms sample

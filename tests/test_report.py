@@ -32,7 +32,7 @@ def test_analyse_writes_summary_and_tables(small_run, tmp_path):
     assert over["mean_q_l_per_s_per_m"] > 0 and over["events"] >= 1
     assert over["eurotop"]["formula"].startswith("EurOtop (2018) eqs. 5.10-5.11")
     assert over["eurotop"]["band_90_l_per_s_per_m"][0] < over["eurotop"]["q_l_per_s_per_m"]
-    with xr.open_dataset(small_run / "gauges.nc") as ds:
+    with xr.open_dataset(small_run / "gauges.nc", decode_times=False) as ds:
         t, v = ds["time"].values, ds["over_volume"].values
     # What crossed the crest stays in the dry basin behind it: the volume never falls.
     assert np.all(np.diff(v) >= 0) and v[-1] > 0
@@ -139,7 +139,7 @@ def test_the_report_shows_the_recorded_body_motion_not_a_rebuilt_signal(small_ru
 
     case = load_run_case(small_run)
     paddle = make_paddle(case, load_run_setup(small_run, case))
-    with xr.open_dataset(small_run / "gauges.nc") as ds:
+    with xr.open_dataset(small_run / "gauges.nc", decode_times=False) as ds:
         t, dx = ds["time"].values, ds["wavemaker_dx"].values
         assert ds["wavemaker_dx"].attrs["body"] == "wavemaker"
     # As prescribed, the record is the paddle's path (to the float32 step of the velocity).
@@ -148,7 +148,7 @@ def test_the_report_shows_the_recorded_body_motion_not_a_rebuilt_signal(small_ru
     shutil.copytree(small_run, steered)
     with netCDF4.Dataset(steered / "gauges.nc", "a") as nc:
         nc["wavemaker_dx"][:] = 0.5 * dx + 0.01 * np.sin(3.0 * t)
-    with xr.open_dataset(steered / "gauges.nc") as ds:
+    with xr.open_dataset(steered / "gauges.nc", decode_times=False) as ds:
         gauges = ds.load()
     assert moving_bodies(gauges) == ["wavemaker"]
     line = body_motion(gauges, ["wavemaker"]).axes[0].lines[0]

@@ -55,7 +55,7 @@ def test_resume_after_kill_equals_uninterrupted_run(tmp_path):
     assert at_kill["time"] < 0.2
 
     # What was written before the kill is readable.
-    with xr.open_dataset(killed / "gauges.nc") as partial:
+    with xr.open_dataset(killed / "gauges.nc", decode_times=False) as partial:
         assert partial.sizes["time"] >= int(at_kill["gauge_record"])
 
     subprocess.run([sys.executable, "-m", "hybridflume", "run", "--resume", str(killed),
@@ -64,7 +64,8 @@ def test_resume_after_kill_equals_uninterrupted_run(tmp_path):
     assert a["nstep"] == b["nstep"] and a["time"] == b["time"]
     for key in ("x", "z", "vx", "vz", "rho", "bxx", "bxz", "bzz", "id"):
         np.testing.assert_array_equal(a[key], b[key], err_msg=key)
-    with xr.open_dataset(whole / "gauges.nc") as ga, xr.open_dataset(killed / "gauges.nc") as gb:
+    with xr.open_dataset(whole / "gauges.nc", decode_times=False) as ga, \
+            xr.open_dataset(killed / "gauges.nc", decode_times=False) as gb:
         assert ga.sizes["time"] == gb.sizes["time"]
         for name in ga.data_vars:
             np.testing.assert_array_equal(ga[name].values, gb[name].values, err_msg=name)
@@ -108,8 +109,8 @@ def test_run_in_pieces_equals_one_run(tmp_path):
     while pieces.model.time < 0.05:
         summary = pieces.run(max_steps=40)
     assert summary.steps == load_checkpoint(tmp_path / "whole")["nstep"]
-    with xr.open_dataset(tmp_path / "whole" / "gauges.nc") as a, \
-            xr.open_dataset(tmp_path / "pieces" / "gauges.nc") as b:
+    with xr.open_dataset(tmp_path / "whole" / "gauges.nc", decode_times=False) as a, \
+            xr.open_dataset(tmp_path / "pieces" / "gauges.nc", decode_times=False) as b:
         assert a.sizes["time"] == b.sizes["time"] > 20
         np.testing.assert_array_equal(a["wall_fx"].values, b["wall_fx"].values)
 

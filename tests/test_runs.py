@@ -97,8 +97,8 @@ def test_wave_model_checkpoints_every_n_steps_and_resumes_to_the_same_record(tmp
     resumed = open_run(load_run_case(tmp_path / "part"), tmp_path / "part", resume=True,
                        threads=1)
     resumed.run()
-    with xr.open_dataset(tmp_path / "whole" / "gauges.nc") as a, \
-            xr.open_dataset(tmp_path / "part" / "gauges.nc") as b:
+    with xr.open_dataset(tmp_path / "whole" / "gauges.nc", decode_times=False) as a, \
+            xr.open_dataset(tmp_path / "part" / "gauges.nc", decode_times=False) as b:
         assert a.sizes["time"] == b.sizes["time"]
         np.testing.assert_allclose(a["wg_eta"].values, b["wg_eta"].values, atol=1e-12)
     assert not (tmp_path / "whole" / "snapshots").exists()  # no particles, no folder

@@ -247,7 +247,7 @@ def test_a_velocity_gauge_reads_at_its_height_as_in_sph(tmp_path):
             "gauges": [{"name": "low", "kind": "velocity", "x": 3.0, "z": -0.35},
                        {"name": "high", "kind": "velocity", "x": 3.0, "z": -0.05}]}
     open_run(validate_case(data), tmp_path / "run", threads=1).run()
-    with xr.open_dataset(tmp_path / "run" / "gauges.nc") as ds:
+    with xr.open_dataset(tmp_path / "run" / "gauges.nc", decode_times=False) as ds:
         late = ds["time"].values > 5.0
         amp = {n: np.ptp(ds[f"{n}_u"].values[late]) / 2 for n in ("low", "high")}
         mean = np.ptp(ds["low_u_mean"].values[late]) / 2

@@ -134,7 +134,7 @@ def beach_reflection(ds: xr.Dataset, sea: str) -> dict:
 
 def run(data: dict, name: str, threads: int | None) -> tuple[xr.Dataset, dict]:
     summary = run_to_end(validate_case(data), HERE / "runs" / name, threads)
-    with xr.open_dataset(HERE / "runs" / name / "gauges.nc") as ds:
+    with xr.open_dataset(HERE / "runs" / name / "gauges.nc", decode_times=False) as ds:
         return ds.load(), summary
 
 

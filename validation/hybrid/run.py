@@ -243,7 +243,7 @@ def run(data: dict, name: str, threads: int | None) -> tuple[dict, Path]:
 
 def gauges_of(run_dir: Path) -> xr.Dataset:
     part = run_dir / "sph" if (run_dir / "sph").is_dir() else run_dir
-    with xr.open_dataset(part / "gauges.nc") as ds:
+    with xr.open_dataset(part / "gauges.nc", decode_times=False) as ds:
         return ds.load()
 
 

@@ -39,7 +39,7 @@ HERE = Path(__file__).parent
 
 def run_case(data: dict, name: str, threads: int | None) -> tuple[xr.Dataset, dict]:
     summary = run_to_end(validate_case(data), HERE / "runs" / name, threads)
-    with xr.open_dataset(HERE / "runs" / name / "gauges.nc") as ds:
+    with xr.open_dataset(HERE / "runs" / name / "gauges.nc", decode_times=False) as ds:
         return ds.load(), summary
 
 

@@ -50,7 +50,7 @@ def dam_break(factor: float) -> str:
 def _run(data: dict, out: Path) -> xr.Dataset:
     t0 = time.perf_counter()
     open_run(validate_case(data), out).run()
-    with xr.open_dataset(out / "gauges.nc") as ds:
+    with xr.open_dataset(out / "gauges.nc", decode_times=False) as ds:
         ds = ds.load()
     ds.attrs["wall"] = time.perf_counter() - t0
     return ds

@@ -126,7 +126,7 @@ def run_resumable(case, run_dir: Path) -> tuple[np.ndarray, dict[str, np.ndarray
 
 def read_gauges(run_dir: Path) -> tuple[np.ndarray, dict[str, np.ndarray]]:
     """A run's gauge records as written so far: (t, {variable: series})."""
-    with xr.open_dataset(run_dir / GAUGES) as ds:
+    with xr.open_dataset(run_dir / GAUGES, decode_times=False) as ds:
         return ds["time"].values, {v: ds[v].values for v in ds.data_vars}
 
 
@@ -315,7 +315,7 @@ def nonlinear_reference(case, run_dir: Path) -> tuple[np.ndarray, dict[float, np
     settings = {"layers": REFERENCE_LAYERS, "dx": REFERENCE_DX, "flume": REFERENCE_FLUME,
                 "sponge": REFERENCE_SPONGE}
     if path.exists():
-        with xr.open_dataset(path) as ds:
+        with xr.open_dataset(path, decode_times=False) as ds:
             stale = {k: ds.attrs.get(k) for k in settings} != settings
         if stale:
             path.unlink()
@@ -326,7 +326,7 @@ def nonlinear_reference(case, run_dir: Path) -> tuple[np.ndarray, dict[float, np
                              paddle.order, paddle.min_difference_frequency)
         sea.attrs.update(settings)
         sea.to_netcdf(path)
-    with xr.open_dataset(path) as ds:
+    with xr.open_dataset(path, decode_times=False) as ds:
         return ds["time"].values, {float(x): ds["eta"].values[:, i]
                                    for i, x in enumerate(ds["x"].values)}
 

@@ -106,13 +106,17 @@ class Numerics(_Strict):
     rhop_out_max: float = Field(1300.0, gt=0, description="fluid above this density is removed")
 
 
+UNIX_EPOCH = datetime(1970, 1, 1)
+
+
 class Output(_Strict):
     snapshot_interval: float = Field(0.1, gt=0, description="time between VTK snapshots [s]")
     gauge_interval: float = Field(0.01, gt=0, description="time between gauge samples [s]")
     checkpoint_every: int = Field(2000, ge=1, description="steps between checkpoints")
-    reference_time: datetime | None = Field(
-        None, description="date and time of t = 0 (e.g. 2026-01-05T06:00:00): NetCDF time "
-        "becomes a CF calendar time, seconds since it; without, seconds from the start")
+    reference_time: datetime = Field(
+        UNIX_EPOCH, description="date and time of t = 0 (e.g. a storm's, 2026-01-05T06:00:00): "
+        "the NetCDF time is 'seconds since' it (CF); by default 1970-01-01, so that the stored "
+        "numbers are the seconds from the start")
 
     @field_validator("reference_time", mode="before")
     @classmethod
@@ -123,7 +127,7 @@ class Output(_Strict):
                 return datetime.fromisoformat(value)
             except ValueError:
                 pass
-        elif value is None or isinstance(value, datetime):
+        elif isinstance(value, datetime):
             return value
         elif isinstance(value, date):  # a TOML date: its midnight
             return datetime(value.year, value.month, value.day)

@@ -5,10 +5,9 @@ and the header's record count synced at once, and a file cut off after a sync st
 (HDF5-based NetCDF-4 can be left unreadable by a kill mid-write). xarray opens it as usual.
 On resume the writer continues at the checkpoint's record, overwriting records written after it.
 
-CF-1.8: time is seconds from the start of the run. Without `output.reference_time` it has units
-"s" and no calendar (xarray then reads plain seconds; a calendar time needs a reference the
-flume does not have); with one it is a CF calendar time coordinate, "seconds since" that date.
-Readers of the package open the files with decode_times=False, so both read as seconds.
+CF-1.8: time is a CF calendar time, "seconds since" `output.reference_time`, the date of t = 0
+(by default 1970-01-01, so the stored numbers are the seconds from the start). xarray decodes it
+to dates; the package's readers open the files with decode_times=False and read seconds.
 Measured quantities carry their CF standard names where the table has one (CF_STANDARD_NAMES).
 """
 
@@ -21,7 +20,7 @@ from pathlib import Path
 import netCDF4
 import numpy as np
 
-from ..case.schema import Gauge
+from ..case.schema import UNIX_EPOCH, Gauge
 
 # CF standard name table (v84): the still water level is the flume's geopotential datum; the
 # pressure is the water's alone (the gauges exclude the atmosphere). Forces, overtopping
@@ -44,12 +43,11 @@ class GaugeVariable:
     standard_name: str | None = None
 
 
-def time_attributes(reference_time: datetime | None) -> dict:
+def time_attributes(reference_time: datetime) -> dict:
     """The time coordinate's attributes (module docstring)."""
-    if reference_time is None:
-        return {"units": "s", "long_name": "time since the start of the run"}
     return {"units": f"seconds since {reference_time.isoformat(sep=' ')}",
-            "calendar": "standard", "standard_name": "time", "long_name": "time"}
+            "calendar": "standard", "standard_name": "time", "axis": "T",
+            "long_name": "time (t = 0 at the start of the run)"}
 
 
 def gauge_attrs(gauge: Gauge) -> dict:
@@ -63,7 +61,7 @@ class GaugeWriter:
     """Append-only writer of `time` plus one float64 variable per gauge quantity."""
 
     def __init__(self, path: str | Path, variables: list, attrs: dict, start_record: int = 0,
-                 reference_time: datetime | None = None):
+                 reference_time: datetime = UNIX_EPOCH):
         path = Path(path)
         exists = path.exists() and start_record > 0
         self.ds = netCDF4.Dataset(path, "a" if exists else "w", format="NETCDF3_64BIT_OFFSET")
@@ -101,7 +99,7 @@ class FieldWriter:
 
     def __init__(self, path: str | Path, dims: dict[str, int], axes: list[tuple],
                  fields: dict[str, tuple[tuple[str, ...], str, str]], attrs: dict,
-                 start_record: int = 0, reference_time: datetime | None = None):
+                 start_record: int = 0, reference_time: datetime = UNIX_EPOCH):
         path = Path(path)
         self.record = start_record
         if path.exists() and start_record > 0:
@@ -137,7 +135,7 @@ class FieldWriter:
 
 def profile_writer(path: str | Path, x: np.ndarray, fields: dict[str, tuple[str, str]],
                    attrs: dict, start_record: int = 0,
-                   reference_time: datetime | None = None) -> FieldWriter:
+                   reference_time: datetime = UNIX_EPOCH) -> FieldWriter:
     """Snapshots of fields {name: (units, long_name[, standard name])} along the flume."""
     return FieldWriter(path, {"x": len(x)}, [("x", "x", x, "m", "x along the flume")],
                        {name: (("x",), *meta) for name, meta in fields.items()}, attrs,
@@ -146,7 +144,7 @@ def profile_writer(path: str | Path, x: np.ndarray, fields: dict[str, tuple[str,
 
 def kinematics_writer(path: str | Path, x: np.ndarray, depth: np.ndarray, layers: int,
                       attrs: dict, start_record: int = 0,
-                      reference_time: datetime | None = None) -> FieldWriter:
+                      reference_time: datetime = UNIX_EPOCH) -> FieldWriter:
     """The wave model's kinematics export: eta(time, point), u_k(time, point, layer) and
     w(time, point, interface) at points x of still-water depth d, in the structure of
     `io.swash` (layer 1 and interface 0 at the surface)."""
