@@ -1,6 +1,7 @@
 """The command line: init writes a case, check reports it, run writes a run, bad input exits 2."""
 
 import tomllib
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -31,11 +32,52 @@ def test_init_check_run(tmp_path, monkeypatch):
     assert "ns per particle-step" in result.output
 
 
-def test_every_template_is_a_valid_case(tmp_path, monkeypatch):
+def _shortened(data: dict) -> dict:
+    """The template's case run for a moment: enough gauge samples to analyse, two snapshots
+    (SPH) or profiles (wave model) to animate."""
+    tmax = 2.0 if data.get("solver") == "wave_model" else 0.04
+    data["numerics"]["tmax"] = tmax
+    data.setdefault("output", {}).update(gauge_interval=tmax / 10, snapshot_interval=tmax / 2)
+    if data.get("solver") == "wave_model":
+        data["wave_model"].update(output_interval=tmax / 10, profile_interval=tmax / 2)
+    return data
+
+
+@pytest.mark.parametrize("name", TEMPLATES)
+def test_the_readme_commands_work_on_every_template(name, tmp_path, monkeypatch):
+    """README "Using it", command by command, on each template run for a moment."""
+    import tomli_w
+    import xarray as xr
+
+    from hybridflume.io.rundir import results_dir
+
     monkeypatch.chdir(tmp_path)
-    for name in TEMPLATES:
-        assert runner.invoke(app, ["init", name, "--template", name]).exit_code == 0
-        assert runner.invoke(app, ["check", f"{name}.toml"]).exit_code == 0
+
+    def ok(*args):
+        result = runner.invoke(app, list(args))
+        assert result.exit_code == 0, f"{' '.join(args)}: {result.output}"
+        return " ".join(result.output.split())
+
+    ok("init", name, "--template", name)
+    assert "estimated memory" in ok("check", f"{name}.toml")
+    data = _shortened(tomllib.loads((tmp_path / f"{name}.toml").read_text()))
+    (tmp_path / "short.toml").write_text(tomli_w.dumps(data))
+    ok("run", "short.toml", "-o", "runs/a", "--threads", "1", "--quiet")
+    ok("run", "--resume", "runs/a", "--quiet")
+    ok("analyse", "runs/a")
+    assert (tmp_path / "runs/a/analysis/summary.json").exists()
+    with xr.open_dataset(results_dir(tmp_path / "runs/a") / "gauges.nc",
+                         decode_times=False) as ds:       # a hybrid's analysis reads SPH's
+        elevation = [n.removesuffix("_eta") for n in ds.data_vars if n.endswith("_eta")]
+    if len(elevation) >= 2:
+        ok("analyse", "reflection", "runs/a", "--gauges", ",".join(elevation[:3]))
+    ok("report", "runs/a")
+    assert (tmp_path / "runs/a/report.html").stat().st_size > 10_000
+    movie = ok("animate", "runs/a", "--field", "pressure")
+    assert "wrote" in movie and Path(movie.split("wrote ")[-1]).stat().st_size > 1000
+    if data.get("solver") == "wave_model":
+        ok("export-swash", f"{name}.toml", "swash")
+        assert any((tmp_path / "swash").iterdir())
 
 
 def test_hybrid_template_checks_its_cost_split_and_runs_both_parts(tmp_path, monkeypatch):

@@ -162,7 +162,8 @@ def _check_wave_model(case, case_path: Path) -> None:
             ("depth", f"{depth.min():.3g} .. {depth.max():.3g} m"),
             ("dt", f"{dt:.3e} s at most (CFL {s.cflnumber:g}, variable)"),
             ("estimated steps", f"{steps:,.0f} to tmax = {case.numerics.tmax:g} s"),
-            ("estimated run time", _duration(seconds))]
+            ("estimated run time", _duration(seconds)),
+            ("estimated memory", f"{cost.memory_bytes / 1e6:.0f} MB at the peak")]
     if s.incident is not None and s.incident.type == "regular":
         from .waves.dispersion import wavelength
         from .waves.paddle import check_regular_wave, ursell_number
@@ -215,9 +216,12 @@ def _check_hybrid(case, case_path: Path) -> None:
               f"same dp: about {all_sph.units:,.0f} particles, "
               f"{_duration(all_sph.steps * all_sph.units * ns * 1e-9)}")]
     hybrid_seconds = sph_seconds + (wave.seconds if wave is not None else 0.0)
-    rows.append(("cost split", f"the hybrid about {_duration(hybrid_seconds)}, "
-                 f"{all_sph.steps * all_sph.units * ns * 1e-9 / max(hybrid_seconds, 1e-9):.1f} "
-                 "times cheaper than all-SPH"))
+    memory = max(sph.memory_bytes, wave.memory_bytes if wave is not None else 0.0)
+    rows += [("cost split", f"the hybrid about {_duration(hybrid_seconds)}, "
+              f"{all_sph.steps * all_sph.units * ns * 1e-9 / max(hybrid_seconds, 1e-9):.1f} "
+              "times cheaper than all-SPH"),
+             ("estimated memory", f"{memory / 1e6:.0f} MB at the peak (the parts run one after "
+              f"the other; all-SPH {all_sph.memory_bytes / 1e6:.0f} MB)")]
     table = Table(title=f"{case_path}: {case.title} (hybrid)", show_header=False)
     for k, v in rows:
         table.add_row(escape(k), escape(v))
@@ -248,7 +252,8 @@ def animate(run_dir: Annotated[Path, typer.Argument(metavar="RUN_DIR")],
             output: Annotated[Path | None, typer.Option(
                 "-o", "--output", help="default RUN_DIR/animation_FIELD.mp4 (.gif without ffmpeg)")]
             = None) -> None:
-    """Animate the particle snapshots (MP4 with ffmpeg, GIF otherwise)."""
+    """Animate the particle snapshots, or a wave-model run's surface and velocity profiles
+    (MP4 with ffmpeg, GIF otherwise)."""
     from .report.animation import write_animation
 
     try:
