@@ -43,6 +43,32 @@ def _shortened(data: dict) -> dict:
     return data
 
 
+def _force_gauges_read_their_structure(run_dir: Path) -> None:
+    """A force gauge on a dike or wall with still water at its seaward foot reads, in its first
+    sample (the still state), that water's thrust rho g h^2 / 2: it sums the solid it names
+    (a gauge summing the tank would add the walls' and the bed's loads)."""
+    import xarray as xr
+
+    from hybridflume.case.setup import load_run_setup
+    from hybridflume.io.rundir import load_run_case
+
+    case = load_run_case(run_dir)
+    setup = load_run_setup(run_dir, case)
+    structures = {s.name: s for s in case.structures}
+    with xr.open_dataset(run_dir / "gauges.nc", decode_times=False) as ds:
+        for g in case.gauges:
+            s = structures.get(g.structure)
+            if g.kind != "force" or s is None or case.domain.water_region is not None:
+                continue
+            foot = s.toe_x if s.kind == "dike" else s.x
+            h = setup.still_water_level - float(setup.bed(foot))
+            thrust = case.numerics.rho0 * case.numerics.gravity * h**2 / 2
+            # DBC's wall stands up to dp/2 beyond its outer particles: the thrust of a depth
+            # up to h + dp/2 (the hybrid's dike, h/dp = 7: +8 %; the dike flume's, h/dp = 28).
+            margin = (1 + 0.5 * case.numerics.dp / h) ** 2 - 1 + 0.02
+            assert float(ds[f"{g.name}_fx"][0]) == pytest.approx(thrust, rel=margin), g.name
+
+
 @pytest.mark.parametrize("name", TEMPLATES)
 def test_the_readme_commands_work_on_every_template(name, tmp_path, monkeypatch):
     """README "Using it", command by command, on each template run for a moment."""
@@ -71,6 +97,7 @@ def test_the_readme_commands_work_on_every_template(name, tmp_path, monkeypatch)
         elevation = [n.removesuffix("_eta") for n in ds.data_vars if n.endswith("_eta")]
     if len(elevation) >= 2:
         ok("analyse", "reflection", "runs/a", "--gauges", ",".join(elevation[:3]))
+    _force_gauges_read_their_structure(results_dir(tmp_path / "runs/a"))
     ok("report", "runs/a")
     assert (tmp_path / "runs/a/report.html").stat().st_size > 10_000
     movie = ok("animate", "runs/a", "--field", "pressure")

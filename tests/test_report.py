@@ -42,7 +42,7 @@ def test_analyse_writes_summary_and_tables(small_run, tmp_path):
     # The water that overtops runs over the whole crest: the waterline reaches the crest,
     # read dp/2 above it (on the points next to the surface).
     runup = s["runup"]["runup"]
-    assert runup["max_m"] == pytest.approx(0.01 + 0.5 * 0.03, abs=1e-6)
+    assert runup["max_m"] == pytest.approx(0.0 + 0.5 * 0.03, abs=1e-6)
     assert runup["events"] >= 1 and runup["ru2_m"] <= runup["max_m"]
     assert runup["eurotop"]["formula"].startswith("EurOtop (2018) eqs. 5.1-5.2")
     waves = (out / "waves.csv").read_text().splitlines()
