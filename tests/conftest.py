@@ -1,14 +1,38 @@
-"""Shared case builders for the tests."""
+"""Shared case builders for the tests, and how the suite shares the cores.
+
+The suite runs in pytest-xdist workers (pyproject: `-n auto`), each pinned to one core before
+the SPH core (and its OpenMP runtime) is loaded: the engine then runs one thread per worker,
+which uses the cores better than two threads per test (1.6x from 2 threads on the 8.5k
+particles of Wave #1), and two workers never spin on each other's cores (benchmarks/README.md,
+two runs at once). The slow tests go first, so the longest is not left to the end.
+"""
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+import os
 
-import numpy as np
-import pytest
+_WORKER = os.environ.get("PYTEST_XDIST_WORKER")  # "gw0", "gw1", ... under xdist
+if _WORKER is not None and hasattr(os, "sched_setaffinity"):
+    _cores = sorted(os.sched_getaffinity(0))
+    os.sched_setaffinity(0, {_cores[int(_WORKER.removeprefix("gw")) % len(_cores)]})
 
-from hybridflume.case.schema import validate_case
-from hybridflume.waves.dispersion import group_velocity_ratio, wavenumber
+from dataclasses import dataclass  # noqa: E402
+
+import numpy as np  # noqa: E402
+import pytest  # noqa: E402
+
+from hybridflume.case.schema import validate_case  # noqa: E402
+from hybridflume.waves.dispersion import group_velocity_ratio, wavenumber  # noqa: E402
+
+
+def pytest_collection_modifyitems(items):
+    """The slow tests first, the longest first (`slow(seconds=...)`, its cost in one worker),
+    the rest in file order: with `--dist worksteal` one worker starts on the longest at once
+    while the other takes the rest and steals what is left of its queue."""
+    def cost(item):
+        marker = item.get_closest_marker("slow")
+        return -marker.kwargs.get("seconds", 1) if marker is not None else 0
+    items.sort(key=cost)
 
 
 def tank_case(depth=0.3, length=1.0, dp=0.015, tmax=2.0, **numerics):

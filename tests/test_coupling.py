@@ -152,7 +152,7 @@ def test_layout_of_a_recorded_drive_takes_the_record_s_period(tmp_path):
     assert joint.width == 3.0
 
 
-@pytest.mark.slow
+@pytest.mark.slow(seconds=120)
 def test_hybrid_run_reproduces_the_wave_model_past_the_zone_and_resumes(tmp_path):
     # One case, two models (the criterion): the wave model (3 layers) carries H =
     # 0.05 m, T = 1.2 s on d = 0.4 m (L = 1.96 m) to the coupling point; SPH, driven by its

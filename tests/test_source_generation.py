@@ -184,7 +184,7 @@ def test_dt_rate_makes_the_relaxation_independent_of_the_step():
     assert relaxed(0.0, 40) == pytest.approx(1.0, rel=0.01)
 
 
-@pytest.mark.slow
+@pytest.mark.slow(seconds=100)
 def test_case1_source_zone_makes_the_stokes_wave():
     # Seed appendix A section III at CI's coarse dp: H = 0.1 m, T = 1.6 s, d = 0.8 m,
     # L/Wsg = 1, tanh(0.1, 5), coefdt 1000, coefsound 10 (the seed's section V), damping

@@ -113,7 +113,7 @@ def first_harmonic(t, records, window, period: float = WAVE1.period
 NEAR = (1.0, 2.0, 3.0)
 
 
-@pytest.mark.slow
+@pytest.mark.slow(seconds=460)
 def test_wave1_generation_phase_and_damping_reflection():
     # Two periods from when the ramped front has passed WG3 (8 s with a ramp of one period;
     # the paper's 4 s ramp would cost two periods more of the suite's longest test).
