@@ -82,20 +82,23 @@ class SPHRun(SolverRun):
         t_wall = time.perf_counter()
         steps = 0
         last_report = t_wall
-        while self.model.time < tmax and (max_steps is None or steps < max_steps):
-            self.model.step()
-            steps += 1
-            t = self.model.time
-            if t >= self.writer.record * out.gauge_interval - 1e-12:
-                self._sample()
-            if t >= len(self.snapshot_times) * out.snapshot_interval - 1e-12:
-                self._snapshot()
-            if engine.nstep % out.checkpoint_every == 0:
-                self._checkpoint(time.perf_counter() - t_wall)
-            now = time.perf_counter()
-            if progress is not None and (now - last_report > 0.25 or t >= tmax):
-                progress(t, tmax, engine.nstep, steps / max(now - t_wall, 1e-9))
-                last_report = now
+        try:
+            while self.model.time < tmax and (max_steps is None or steps < max_steps):
+                self.model.step()
+                steps += 1
+                t = self.model.time
+                if t >= self.writer.record * out.gauge_interval - 1e-12:
+                    self._sample()
+                if t >= len(self.snapshot_times) * out.snapshot_interval - 1e-12:
+                    self._snapshot()
+                if engine.nstep % out.checkpoint_every == 0:
+                    self._checkpoint(time.perf_counter() - t_wall)
+                now = time.perf_counter()
+                if progress is not None and (now - last_report > 0.25 or t >= tmax):
+                    progress(t, tmax, engine.nstep, steps / max(now - t_wall, 1e-9))
+                    last_report = now
+        finally:
+            self.writer.flush()  # what led to an error is kept too
         wall = time.perf_counter() - t_wall
         if self.model.time >= self.case.numerics.tmax:
             if self.snapshot_times[-1] < self.model.time:
@@ -123,6 +126,7 @@ class SPHRun(SolverRun):
                                           for i, t in enumerate(self.snapshot_times)])
 
     def _checkpoint(self, wall: float) -> None:
+        self.writer.flush()  # the file holds every record the checkpoint counts
         state = self.model.state()
         state.update(gauge_record=self.writer.record,
                      snapshot_times=np.asarray(self.snapshot_times),

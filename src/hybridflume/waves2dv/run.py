@@ -135,6 +135,9 @@ class WaveModelRun(SolverRun):
         self.writer.append(self.flume.model.time, np.asarray(row, dtype=float))
 
     def _checkpoint(self, wall: float) -> None:
+        for writer in (self.writer, self.profiles, self.export):
+            if writer is not None:
+                writer.flush()  # the files hold every record the checkpoint counts
         m = self.flume.model
         save_checkpoint(self.run_dir, {"zeta": m.zeta, "u": m.u, "w": m.w,
                                        "breaking": m.breaking, "time": m.time,
@@ -176,32 +179,37 @@ class WaveModelRun(SolverRun):
                    (s.export.interval if self.export else None, self._export)]
         t_wall, steps_before = time.perf_counter(), self.steps
         last_checkpoint = self.steps
-        while True:
-            t = self.flume.model.time
-            due = [iv is not None and self.counts[i] * iv <= t + 1e-9
-                   for i, (iv, _) in enumerate(outputs)]
-            for i, (_, write) in enumerate(outputs):
-                if due[i]:
-                    write()
-                    self.counts[i] += 1
-            done = t >= tmax - 1e-9 or (max_steps is not None
-                                        and self.steps - steps_before >= max_steps)
-            if any(due) and (done or self.steps - last_checkpoint
-                             >= self.case.output.checkpoint_every):
-                self._checkpoint(time.perf_counter() - t_wall)
-                last_checkpoint = self.steps
-                self.log.info("t = %.4f s, step %d", t, self.steps)
-            if done:
-                if not any(due):
+        try:
+            while True:
+                t = self.flume.model.time
+                due = [iv is not None and self.counts[i] * iv <= t + 1e-9
+                       for i, (iv, _) in enumerate(outputs)]
+                for i, (_, write) in enumerate(outputs):
+                    if due[i]:
+                        write()
+                        self.counts[i] += 1
+                done = t >= tmax - 1e-9 or (max_steps is not None
+                                            and self.steps - steps_before >= max_steps)
+                if any(due) and (done or self.steps - last_checkpoint
+                                 >= self.case.output.checkpoint_every):
                     self._checkpoint(time.perf_counter() - t_wall)
-                break
-            t_next = min(min(self.counts[i] * iv for i, (iv, _) in enumerate(outputs)
-                             if iv is not None), tmax)
-            self.steps += self.flume.advance_to(t_next)
-            if progress is not None:
-                elapsed = time.perf_counter() - t_wall
-                progress(self.flume.model.time, tmax, self.steps,
-                         (self.steps - steps_before) / max(elapsed, 1e-9))
+                    last_checkpoint = self.steps
+                    self.log.info("t = %.4f s, step %d", t, self.steps)
+                if done:
+                    if not any(due):
+                        self._checkpoint(time.perf_counter() - t_wall)
+                    break
+                t_next = min(min(self.counts[i] * iv for i, (iv, _) in enumerate(outputs)
+                                 if iv is not None), tmax)
+                self.steps += self.flume.advance_to(t_next)
+                if progress is not None:
+                    elapsed = time.perf_counter() - t_wall
+                    progress(self.flume.model.time, tmax, self.steps,
+                             (self.steps - steps_before) / max(elapsed, 1e-9))
+        finally:
+            for writer in (self.writer, self.profiles, self.export):
+                if writer is not None:
+                    writer.flush()  # what led to an error is kept too
         for writer in (self.writer, self.profiles, self.export):
             if writer is not None:
                 writer.close()
