@@ -189,7 +189,7 @@ def _check_hybrid(case, case_path: Path) -> None:
     from .sph.speed_probe import PROBE_SECONDS, probe_ns_per_particle_step
 
     joint, wave_case, sph_case = parts(case)
-    _, wave, sph = hybrid_estimate(wave_case, sph_case)
+    hybrid, wave, sph = hybrid_estimate(wave_case, sph_case)
     all_sph = estimate(case.model_copy(update={"solver": "sph"}))
     threads = case.numerics.threads or available_cores()
     ns = probe_ns_per_particle_step(threads)
@@ -216,12 +216,11 @@ def _check_hybrid(case, case_path: Path) -> None:
               f"same dp: about {all_sph.units:,.0f} particles, "
               f"{_duration(all_sph.steps * all_sph.units * ns * 1e-9)}")]
     hybrid_seconds = sph_seconds + (wave.seconds if wave is not None else 0.0)
-    memory = max(sph.memory_bytes, wave.memory_bytes if wave is not None else 0.0)
     rows += [("cost split", f"the hybrid about {_duration(hybrid_seconds)}, "
               f"{all_sph.steps * all_sph.units * ns * 1e-9 / max(hybrid_seconds, 1e-9):.1f} "
               "times cheaper than all-SPH"),
-             ("estimated memory", f"{memory / 1e6:.0f} MB at the peak (the parts run one after "
-              f"the other; all-SPH {all_sph.memory_bytes / 1e6:.0f} MB)")]
+             ("estimated memory", f"{hybrid.memory_bytes / 1e6:.0f} MB at the peak (the parts "
+              f"run one after the other; all-SPH {all_sph.memory_bytes / 1e6:.0f} MB)")]
     table = Table(title=f"{case_path}: {case.title} (hybrid)", show_header=False)
     for k, v in rows:
         table.add_row(escape(k), escape(v))

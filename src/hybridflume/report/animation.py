@@ -46,8 +46,9 @@ def write_animation(run_dir: str | Path, out: str | Path | None = None,
     if field not in FIELDS:
         raise ValueError(f"field {field!r}: use one of {FIELDS}")
     run_dir = Path(run_dir)
-    if load_run_case(results_dir(run_dir)).solver == "wave_model":
-        return write_profile_animation(run_dir, out, fps)
+    case = load_run_case(results_dir(run_dir))
+    if case.solver == "wave_model":
+        return write_profile_animation(run_dir, case, out, fps)
     snaps = snapshot_list(results_dir(run_dir))
     if len(snaps) < 2:
         raise ValueError(f"{run_dir} has {len(snaps)} snapshot(s); an animation needs two or "
@@ -78,7 +79,7 @@ def write_animation(run_dir: str | Path, out: str | Path | None = None,
     return out
 
 
-def write_profile_animation(run_dir: Path, out: str | Path | None, fps: int) -> Path:
+def write_profile_animation(run_dir: Path, case, out: str | Path | None, fps: int) -> Path:
     """A wave-model run's movie: eta(x) over the bed and the depth-averaged u(x), one frame per
     record of profiles.nc (wave_model.profile_interval)."""
     import xarray as xr
@@ -94,7 +95,6 @@ def write_profile_animation(run_dir: Path, out: str | Path | None, fps: int) -> 
     if len(t) < 2:
         raise ValueError(f"{path} holds {len(t)} profile(s); an animation needs two or more "
                          "(lower wave_model.profile_interval or run longer)")
-    case = load_run_case(run_dir)
     bed = load_run_setup(run_dir, case).bed(x)
     out, writer = _movie(out, run_dir / "animation_profile", fps)
     fig, (top, bottom) = plt.subplots(2, 1, figsize=(10, 4.2), sharex=True,

@@ -134,10 +134,13 @@ class WaveModelRun(SolverRun):
                 row.extend(values["w"][i])
         self.writer.append(self.flume.model.time, np.asarray(row, dtype=float))
 
+    def _writers(self) -> list:
+        """The open NetCDF writers: gauges, and profiles and export where the case has them."""
+        return [w for w in (self.writer, self.profiles, self.export) if w is not None]
+
     def _checkpoint(self, wall: float) -> None:
-        for writer in (self.writer, self.profiles, self.export):
-            if writer is not None:
-                writer.flush()  # the files hold every record the checkpoint counts
+        for writer in self._writers():
+            writer.flush()  # the files hold every record the checkpoint counts
         m = self.flume.model
         save_checkpoint(self.run_dir, {"zeta": m.zeta, "u": m.u, "w": m.w,
                                        "breaking": m.breaking, "time": m.time,
@@ -207,12 +210,10 @@ class WaveModelRun(SolverRun):
                     progress(self.flume.model.time, tmax, self.steps,
                              (self.steps - steps_before) / max(elapsed, 1e-9))
         finally:
-            for writer in (self.writer, self.profiles, self.export):
-                if writer is not None:
-                    writer.flush()  # what led to an error is kept too
-        for writer in (self.writer, self.profiles, self.export):
-            if writer is not None:
-                writer.close()
+            for writer in self._writers():
+                writer.flush()  # what led to an error is kept too
+        for writer in self._writers():
+            writer.close()
         wall = self.wall_before + time.perf_counter() - t_wall
         cell_layers = len(self.flume.depth) * self.flume.layers
         summary = RunSummary("wave_model", self.steps, wall, cell_layers, "cell-layer-step",
