@@ -58,7 +58,8 @@ def _force_gauges_read_their_structure(run_dir: Path) -> None:
     with xr.open_dataset(run_dir / "gauges.nc", decode_times=False) as ds:
         for g in case.gauges:
             s = structures.get(g.structure)
-            if g.kind != "force" or s is None or case.domain.water_region is not None:
+            if (g.kind != "force" or s is None or s.kind not in ("dike", "vertical_wall")
+                    or case.domain.water_region is not None):
                 continue
             foot = s.toe_x if s.kind == "dike" else s.x
             h = setup.still_water_level - float(setup.bed(foot))
