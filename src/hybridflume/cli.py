@@ -1,4 +1,5 @@
-"""The `hybridflume` command line: init, check, run, analyse, report, animate, export-swash."""
+"""The `hybridflume` command line: init, check, run, analyse, report, animate, export-swash,
+sweep."""
 
 from __future__ import annotations
 
@@ -18,12 +19,14 @@ from .case.geometry import wave_model_grid
 from .case.schema import CaseError, load_case
 from .case.setup import geometric_setup, resolve
 from .cli_analyse import analyse_app, printed_warnings
+from .cli_sweep import sweep
 
 app = typer.Typer(help="hybridflume: a hybrid numerical wave flume (SPH + wave model).",
                   no_args_is_help=True, add_completion=False)
 console = Console()
 err_console = Console(stderr=True)
 app.add_typer(analyse_app, name="analyse")
+app.command()(sweep)
 
 TEMPLATES = ("dike_flume", "dam_break", "wave_channel", "source_zone", "beach_flume",
              "dike_foreshore_hybrid")

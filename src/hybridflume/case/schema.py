@@ -845,6 +845,11 @@ def validate_case(data: dict) -> Case:
 
 def load_case(path: str | Path) -> Case:
     """Read and validate a TOML case file."""
+    return validate_case(read_case_file(path))
+
+
+def read_case_file(path: str | Path) -> dict:
+    """The case file's TOML as a dictionary, its file names made absolute (not validated)."""
     path = Path(path)
     try:
         data = tomllib.loads(path.read_text(encoding="utf-8"))
@@ -865,7 +870,7 @@ def load_case(path: str | Path) -> Case:
     for section in sections:
         if isinstance(section, dict):
             _resolve_paths(section, path.parent)
-    return validate_case(data)
+    return data
 
 
 def _resolve_paths(section: dict, folder: Path) -> None:

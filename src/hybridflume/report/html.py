@@ -61,11 +61,18 @@ def _png(fig) -> str:
     return base64.b64encode(buf.getvalue()).decode("ascii")
 
 
-def _img(fig, alt: str) -> str:
+def html_page(title: str, parts: list[str]) -> str:
+    """A self-contained page of the parts, checking its figures when it loads."""
+    return ("<!DOCTYPE html><html><head><meta charset=\"utf-8\"><title>"
+            f"{html.escape(title)}</title>{_STYLE}</head><body>" + "\n".join(parts) + _CHECK
+            + "</body></html>\n")
+
+
+def image(fig, alt: str) -> str:
     return f'<img alt="{html.escape(alt)}" src="data:image/png;base64,{_png(fig)}">'
 
 
-def _table(rows: list[list], header: list[str]) -> str:
+def html_table(rows: list[list], header: list[str]) -> str:
     def cell(v):
         if isinstance(v, float):
             return f"{v:.4g}"
@@ -105,17 +112,17 @@ def write_report(run_dir: str | Path, out: str | Path | None = None) -> Path:
         parts.append(_hybrid_section(top))
 
     parts.append("<h2>Case</h2>" + _case_table(case, setup)
-                 + _img(figures.geometry_sketch(case, setup), "geometry"))
+                 + image(figures.geometry_sketch(case, setup), "geometry"))
     bodies = figures.moving_bodies(gauges)
     if bodies:
         w = case.wavemaker
         open_loop = make_paddle(case, setup) if w is not None and w.absorption else None
-        parts.append("<h2>Moving bodies</h2>" + _img(
+        parts.append("<h2>Moving bodies</h2>" + image(
             figures.body_motion(gauges, bodies, open_loop), "body motion"))
     if s.get("elevation"):
-        parts.append("<h2>Waves at the gauges</h2>" + _img(figures.gauge_series(
+        parts.append("<h2>Waves at the gauges</h2>" + image(figures.gauge_series(
             case, gauges, tuple(s["window"]), figures.theory(case, setup)), "gauge series"))
-        parts.append(_waves_table(s["elevation"]) + _img(figures.spectra(result.spectra, case),
+        parts.append(_waves_table(s["elevation"]) + image(figures.spectra(result.spectra, case),
                                                          "spectra"))
     for key, heading in (("reflection", "Reflection"), ("taylor_vs_stokes2", "Taylor statistics")):
         if isinstance(s.get(key), str):  # why it was not computed
@@ -126,29 +133,29 @@ def write_report(run_dir: str | Path, out: str | Path | None = None) -> Path:
                      f"{html.escape(', '.join(r['gauges']))}: "
                      f"Kr = {r['Kr']:.3f}, incident Hm0 = {r['Hm0_incident']:.4f} m, "
                      f"Tm-1,0 = {r['Tm_10_incident']:.3f} s.</p>"
-                     + _img(figures.reflection(result.tables["reflection"], r), "reflection"))
+                     + image(figures.reflection(result.tables["reflection"], r), "reflection"))
     if isinstance(s.get("taylor_vs_stokes2"), dict) and s["taylor_vs_stokes2"]:
         rows = s["taylor_vs_stokes2"]
-        parts.append("<h2>Taylor statistics</h2>" + _table(
+        parts.append("<h2>Taylor statistics</h2>" + html_table(
             [[k, v["correlation"], v["normalised_std"], v["normalised_crmsd"]]
              for k, v in rows.items()], ["series", "R", "std_n", "E'_n"])
-            + _img(figures.taylor_diagram(rows), "Taylor diagram"))
+            + image(figures.taylor_diagram(rows), "Taylor diagram"))
     if s.get("forces"):
-        parts.append("<h2>Forces</h2>" + _table(
+        parts.append("<h2>Forces</h2>" + html_table(
             [[k, v["threshold"], v["events"], v["max"], v["F1/10"] or "-",
               v["max_impulse"] or "-"] for k, v in s["forces"].items()],
             ["gauge", "threshold [N/m]", "events", "max [N/m]", "F1/10 [N/m]",
-             "max impulse [N s/m]"]) + _img(figures.forces(case, gauges, s["forces"]),
+             "max impulse [N s/m]"]) + image(figures.forces(case, gauges, s["forces"]),
                                             "forces"))
     if s.get("overtopping"):
         parts.append("<h2>Overtopping</h2>" + _overtopping_table(s["overtopping"])
-                     + _img(figures.gauge_kind_series(case, gauges, "overtopping", "volume",
+                     + image(figures.gauge_kind_series(case, gauges, "overtopping", "volume",
                                                       "volume [l/m]", "overtopped volume", 1e3),
                             "overtopping"))
     runups = {k: v for k, v in (s.get("runup") or {}).items() if v is not None}
     if runups:
         parts.append("<h2>Run-up</h2>" + _runup_table(runups)
-                     + _img(figures.gauge_kind_series(case, gauges, "runup", "level",
+                     + image(figures.gauge_kind_series(case, gauges, "runup", "level",
                                                       "above still water [m]",
                                                       "run-up waterline"), "run-up"))
     snaps = snapshot_list(run_dir)
@@ -158,23 +165,20 @@ def write_report(run_dir: str | Path, out: str | Path | None = None) -> Path:
         parts.append("<h2>Particle snapshots</h2>")
         for t, path in chosen[1:] or chosen:
             particles = read_vtp(path)
-            parts += [_img(figures.snapshot(particles, t, "velocity", case),
+            parts += [image(figures.snapshot(particles, t, "velocity", case),
                            f"snapshot {t:.2f} s velocity"),
-                      _img(figures.snapshot(particles, t, "pressure", case),
+                      image(figures.snapshot(particles, t, "pressure", case),
                            f"snapshot {t:.2f} s pressure")]
     if "run_cost" in s:
         c = s["run_cost"]
         details = c.get("details", {})
-        parts.append("<h2>Run cost</h2>" + _table(
+        parts.append("<h2>Run cost</h2>" + html_table(
             [[c["solver"], c["work_units"], c["steps"], c["wall_seconds"],
               c["ns_per_unit_step"], json.dumps(details)]],
             ["solver", "particles or cell-layers", "steps", "wall [s]", "ns per unit-step",
              "details"]))
-    page = ("<!DOCTYPE html><html><head><meta charset=\"utf-8\"><title>"
-            f"{html.escape(case.title)} - hybridflume report</title>{_STYLE}</head><body>"
-            + "\n".join(parts) + _CHECK + "</body></html>\n")
     out = Path(out) if out is not None else top / "report.html"
-    out.write_text(page)
+    out.write_text(html_page(f"{case.title} - hybridflume report", parts))
     return out
 
 
@@ -199,8 +203,8 @@ def _hybrid_section(top: Path) -> str:
         rows = [["wave model", w.get("work_units", "-"), w.get("steps", "-"),
                  w.get("wall_seconds", "-")],
                 ["SPH", "-", d["sph"]["steps"], d["sph"]["wall_seconds"]]]
-        text += _table(rows, ["part", "cell-layers", "steps", "wall [s]"])
-    return text + _img(figures.joint_gauges(hybrid, runs), "both models' gauges")
+        text += html_table(rows, ["part", "cell-layers", "steps", "wall [s]"])
+    return text + image(figures.joint_gauges(hybrid, runs), "both models' gauges")
 
 
 def _case_table(case, setup) -> str:
@@ -226,7 +230,7 @@ def _case_table(case, setup) -> str:
         rows.append([f"source zone {i}", f"x = {sg.x} m, width {sg.width or 'L'}, {weight}, "
                      f"coefdt {sg.coefdt:g}: {target}"])
     rows += [[f"structure {st.name}", st.kind] for st in case.structures]
-    return _table(rows, ["", "value"])
+    return html_table(rows, ["", "value"])
 
 
 def _waves_table(rows: dict) -> str:
@@ -234,7 +238,7 @@ def _waves_table(rows: dict) -> str:
             ("spectral_tm_10", "Tm-1,0 [s]"), ("spectral_tm02", "Tm02 [s]"),
             ("zero_crossing_h1_3", "H1/3 [m]"), ("zero_crossing_hmax", "Hmax [m]"),
             ("zero_crossing_count", "waves")]
-    return _table([[name] + [r.get(k, "-") for k, _ in keys] for name, r in rows.items()],
+    return html_table([[name] + [r.get(k, "-") for k, _ in keys] for name, r in rows.items()],
                   ["gauge"] + [h for _, h in keys])
 
 
@@ -254,7 +258,7 @@ def _overtopping_table(rows: dict) -> str:
             + _eurotop_basis(e, f", Rc = {e['rc']:.3f} m"))
         out.append([name, r["mean_q_l_per_s_per_m"], r["events"], r["max_volume_l_per_m"],
                     eurotop])
-    return _table(out, ["gauge", "q [l/s/m]", "events", "Vmax [l/m]",
+    return html_table(out, ["gauge", "q [l/s/m]", "events", "Vmax [l/m]",
                         "EurOtop q [l/s/m] (90 % band)"])
 
 
@@ -265,4 +269,4 @@ def _runup_table(rows: dict) -> str:
         eurotop = "-" if e is None else f"{e['ru2_m']:.4f}; " + _eurotop_basis(e)
         out.append([name, r["max_m"], r["ru2_m"] if r["ru2_m"] is not None else "-",
                     r["events"], eurotop])
-    return _table(out, ["gauge", "max [m]", "Ru2% [m]", "run-ups", "EurOtop Ru2% [m]"])
+    return html_table(out, ["gauge", "max [m]", "Ru2% [m]", "run-ups", "EurOtop Ru2% [m]"])
