@@ -209,3 +209,56 @@ def test_members_get_their_host_s_cores_over_the_members_it_runs_at_once():
     assert member_threads(FakeClient(two_by_one)) == 4
     assert member_threads(FakeClient({**two_by_one, "b1": ("b", 3, 6)})) == 2
     assert member_threads(FakeClient({"c1": ("c", 4, 2)})) == 1
+
+
+def test_a_member_that_fails_keeps_its_error_and_is_rerun_only_when_asked(tmp_path):
+    from hybridflume.campaign.sweep import plan, run_member
+
+    path = write_campaign(tmp_path, channel_case(),
+                          vary={"wave_model.incident.height": [0.03]},
+                          analysis={"reflection_gauges": ["wg1", "nowhere"]})
+    campaign, members = load_campaign(path)
+    out = tmp_path / "sweep"
+    assert [m.index for m in plan(campaign, members, out).to_run] == [0]
+    record = run_member(members[0].case, str(member_dir(out, members[0])), 1,
+                        campaign.analysis)
+    assert record["status"] == "failed" and "nowhere" in record["error"], record
+    assert plan(campaign, members, out).to_run == []
+    assert plan(campaign, members, out).records[0]["error"] == record["error"]
+    assert [m.index for m in plan(campaign, members, out, retry_failed=True).to_run] == [0]
+
+
+def test_the_report_gives_each_result_s_ensemble_mean_and_90_percent_band(tmp_path):
+    from hybridflume.campaign.report import groups, spread, write_campaign_report
+    from hybridflume.campaign.results import results_table
+
+    path = write_campaign(tmp_path, channel_case(),
+                          vary={"wave_model.incident.height": [0.03, 0.04],
+                                "wave_model.incident.seed": {"range": [1, 6]}},
+                          collect={"hm0": "elevation.wg1.spectral_hm0"})
+    campaign, members = load_campaign(path)
+    rng = np.random.default_rng(3)
+    values = {m.index: m.parameters["wave_model.incident.height"] * (1.4 + 0.1 * rng.normal())
+              for m in members}
+    records = {i: {"status": "done", "wall_seconds": 1.0,
+                   "summary": {"elevation": {"wg1": {"spectral_hm0": v}}}}
+               for i, v in values.items()}
+    table, problems = results_table(campaign, members, records)
+    assert problems == []
+    others, by_group = groups(campaign, table)
+    assert others == ["wave_model.incident.height"] and sorted(by_group) == [(0.03,), (0.04,)]
+    for (height,), rows in by_group.items():
+        seeds = [v for m, v in zip(members, values.values(), strict=True)
+                 if m.parameters["wave_model.incident.height"] == height]
+        s = spread(table["hm0"].values[rows])
+        assert s["n"] == 5 and s["mean"] == pytest.approx(np.mean(seeds), rel=1e-12)
+        assert (s["p05"], s["p95"]) == pytest.approx(np.percentile(seeds, [5, 95]))
+    page = write_campaign_report(campaign, table, tmp_path).read_text()
+    assert page.count('alt="spread of hm0"') == 1
+    mean = spread(table["hm0"].values[by_group[(0.04,)]])["mean"]
+    assert f"<td>{mean:.4g}</td>" in page
+    missing, problems = results_table(campaign.model_copy(update={
+        "collect": {"hm0": "elevation.wg9.spectral_hm0"}}), members, records)
+    assert np.isnan(missing["hm0"].values).all()
+    assert problems == ["collect.hm0: elevation.wg9.spectral_hm0: elevation has no 'wg9'; "
+                        "there: ['wg1']"]

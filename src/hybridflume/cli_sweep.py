@@ -95,17 +95,21 @@ def sweep(campaign_path: Annotated[Path, typer.Argument(metavar="CAMPAIGN")],
 
 
 def _execute(to_run, out, analysis, scheduler, workers, threads, cores, quiet):
+    from contextlib import ExitStack
+
     from distributed import Client
 
     from .campaign.sweep import execute, local_cluster
 
     if scheduler is None and workers is None:
         workers = max(1, cores // (threads or 1))
-    cluster = None if scheduler is not None else local_cluster(workers)
     columns = (TextColumn("[bold]members"), BarColumn(), MofNCompleteColumn(),
                TimeElapsedColumn())
-    with Client(scheduler if scheduler is not None else cluster) as client, \
-            Progress(*columns, console=console, disable=quiet) as bar:
+    with ExitStack() as stack:
+        where = scheduler if scheduler is not None else stack.enter_context(
+            local_cluster(workers))
+        client = stack.enter_context(Client(where))
+        bar = stack.enter_context(Progress(*columns, console=console, disable=quiet))
         task = bar.add_task("members", total=len(to_run))
 
         def on_end(member, record):
@@ -114,7 +118,4 @@ def _execute(to_run, out, analysis, scheduler, workers, threads, cores, quiet):
                 _say(f"member {member.index} ({member.label}) failed: {record['error']}",
                      error=True)
 
-        records = execute(to_run, out, analysis, client, threads, on_end)
-    if cluster is not None:
-        cluster.close()
-    return records
+        return execute(to_run, out, analysis, client, threads, on_end)
