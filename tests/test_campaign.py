@@ -98,10 +98,12 @@ def test_the_product_ranges_zipped_groups_and_keys_by_name(tmp_path):
     ({"vary": {"numerics.tmax": {"linspace": [1, 2]}}}, "linspace = [start, stop, num]"),
     ({"vary": {"numerics.tmax": [1.0, 2.0]}, "ensemble": "numerics.dp"}, "not a varied key"),
     ({"collect": {"F1/10": "forces.f.max"}}, "letters, digits and _"),
-    ({"analysis": {"begin": 2.0}}, "unknown option 'begin'"),
+    ({"analysis": {"begin": 2.0}}, "analysis.begin: no such option"),
     ({"vary": {"gauges.wg7.x": [1.0]}}, "has no element 'wg7'"),
     ({"vary": {"numerics.tmax": [1.0, 1.0]}}, "are the same case"),
-    ({"vary": {"numerics.tmax": [1.0]}, "cases": "x"}, "cases"),
+    ({"vary": {"numerics.tmax": [1.0]}, "cases": "x"},
+     "cases = 'x': Extra inputs are not permitted; fix: remove it or correct its spelling; "
+     "allowed here: case, ensemble, vary, vary_together, analysis, collect"),
 ])
 def test_an_invalid_campaign_is_refused_naming_the_field(tmp_path, campaign, message):
     path = write_campaign(tmp_path, channel_case(), **campaign)

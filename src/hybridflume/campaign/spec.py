@@ -95,11 +95,11 @@ class Campaign(_Strict):
     def _result_names(cls, collect):
         for name, where in collect.items():
             if not re.fullmatch(r"[A-Za-z_][A-Za-z0-9_]*", name):
-                raise ValueError(f"result name {name!r}: use letters, digits and _ (it names a "
-                                 "column of the results table)")
+                raise ValueError(f"collect: result name {name!r}: use letters, digits and _ "
+                                 "(it names a column of the results table)")
             if not where or "" in where.split("."):
-                raise ValueError(f"{name} = {where!r}: give a dotted path in the analysis "
-                                 "summary, e.g. 'elevation.wg1.spectral_hm0'")
+                raise ValueError(f"collect.{name} = {where!r}: give a dotted path in the "
+                                 "analysis summary, e.g. 'elevation.wg1.spectral_hm0'")
         return collect
 
     @field_validator("analysis")
@@ -108,8 +108,8 @@ class Campaign(_Strict):
         known = {"start", "end", "reflection_gauges", "toe_gauge", "force_threshold"}
         unknown = sorted(set(options) - known)
         if unknown:
-            raise ValueError(f"unknown option {unknown[0]!r}; the options are "
-                             f"{', '.join(sorted(known))}")
+            raise ValueError(f"analysis.{unknown[0]}: no such option of analyse; the options "
+                             f"are {', '.join(sorted(known))}")
         return options
 
     @model_validator(mode="after")
@@ -220,7 +220,7 @@ def load_campaign(path: str | Path) -> tuple[Campaign, list[Member]]:
     try:
         campaign = Campaign.model_validate(data)
     except ValidationError as err:
-        raise CaseError(format_errors(err)) from None
+        raise CaseError(format_errors(err, Campaign)) from None
     base_data = read_case_file((path.parent / campaign.case).resolve())
     validate_case(copy.deepcopy(base_data))  # an invalid base case stops the campaign, named
     for factor in campaign.factors():  # a key that fits no member stops it too

@@ -775,8 +775,9 @@ def _allowed_keys(model: type[BaseModel], loc: tuple) -> list[str]:
     return list(model.model_fields) if model else []
 
 
-def format_errors(err: ValidationError) -> str:
-    """One line per problem: the field, the value given, what is wrong and the fix."""
+def format_errors(err: ValidationError, model: type[BaseModel] | None = None) -> str:
+    """One line per problem: the field, the value given, what is wrong and the fix (the keys
+    allowed where a key is unknown, from model, default the case)."""
     lines = []
     for e in err.errors():
         loc = ".".join(str(p) for p in e["loc"] if not str(p).startswith(("function-", "tagged")))
@@ -788,7 +789,7 @@ def format_errors(err: ValidationError) -> str:
                       "fix: write it without quotes" for k, v, need in e["ctx"]["quoted"]]
             continue
         ctx = dict(e.get("ctx", {}))
-        ctx["allowed"] = ", ".join(_allowed_keys(Case, e["loc"]))
+        ctx["allowed"] = ", ".join(_allowed_keys(model or Case, e["loc"]))
         fix = _FIXES.get(e["type"], "").format(**ctx) if e["type"] in _FIXES else ""
         value = "" if e["type"] == "missing" else f" = {e['input']!r}"
         lines.append(f"{loc}{value}: {e['msg']}" + (f"; fix: {fix}" if fix else ""))
