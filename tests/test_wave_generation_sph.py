@@ -113,13 +113,17 @@ def first_harmonic(t, records, window, period: float = WAVE1.period
 NEAR = (1.0, 2.0, 3.0)
 
 
-@pytest.mark.slow(seconds=460)
+@pytest.mark.slow(seconds=240)
 def test_wave1_generation_phase_and_damping_reflection():
     # Two periods from when the ramped front has passed WG3 (8 s with a ramp of one period;
     # the paper's 4 s ramp would cost two periods more of the suite's longest test).
+    # coefsound 10 (the seed's appendix A section V) halves the steps of coefsound 20; the same
+    # run at both (one sitting): WG1-3 heights 0.1467 / 0.1448 / 0.1449 m against 0.1463 /
+    # 0.1431 / 0.1424, R 0.991-0.994 against 0.986-0.988, E'n 0.117-0.136 against 0.157-0.170,
+    # Kr 0.015 against 0.019, near-paddle first harmonic 0.966 against 0.965 of H/2.
     wave = replace(WAVE1, ramp_time=WAVE1.period)
     window = (wave.developed_from, wave.developed_from + 2 * wave.period)
-    data = wave1_case(dp=0.04, tmax=window[1], ramp_time=wave.ramp_time)
+    data = wave1_case(dp=0.04, tmax=window[1], ramp_time=wave.ramp_time, coefsound=10.0)
     data["gauges"] += [{"name": f"near{x:g}", "kind": "elevation", "x": x} for x in NEAR]
     t, series, _ = run_gauges(validate_case(data))
     # Madsen's paddle makes a first harmonic of H/2 (its crest-to-trough height is then 3-5 %
@@ -141,7 +145,7 @@ def test_wave1_generation_phase_and_damping_reflection():
     # Heights: the 5 % for the mean of WG1-3. Each gauge also sees the damping zone's
     # reflection, which moves its local height by up to 2 Kr H either way (Kr 1.5-1.9 % here),
     # and rounding alone moves a gauge's height by 2 % at this H/dp: 0.1458 m at WG3 before the
-    # AVX2 pass, 0.1425 m after, with the mean 0.1453 and 0.1440 m.
+    # AVX2 pass, 0.1425 m after, with the mean 0.1453 and 0.1440 m (coefsound 20).
     heights = np.array([report[f"wg{i + 1}"]["H"] for i in range(3)])
     assert heights.mean() == pytest.approx(H, rel=0.05), report
     assert heights == pytest.approx(H, rel=0.05 + 2 * report["Kr"]), report
