@@ -1,6 +1,8 @@
 """Wave theory against analytic limits, published relations and an independent nonlinear solver."""
 
+import re
 import warnings
+from types import SimpleNamespace
 
 import numpy as np
 import pytest
@@ -17,7 +19,13 @@ from hybridflume.waves.paddle import (
     ramp,
 )
 from hybridflume.waves.solitary import SolitaryPaddle
-from hybridflume.waves.spectra import Components, Spectrum, discretise, pierson_moskowitz
+from hybridflume.waves.spectra import (
+    Components,
+    Spectrum,
+    discretise,
+    generated_band,
+    pierson_moskowitz,
+)
 from hybridflume.waves.stokes import StokesWave
 
 
@@ -241,3 +249,15 @@ def test_series_paddle_reproduces_a_smooth_motion(tmp_path):
     assert paddle.velocity(11.0) == 0.0 and paddle.displacement(11.0) == pytest.approx(e[-1])
     with pytest.raises(ValueError, match="increase strictly"):
         SeriesPaddle([0, 1, 1, 2], [0, 0, 0, 0])
+
+
+def test_check_says_what_the_components_of_a_sea_carry():
+    # Issue 31's case: JONSWAP Hm0 0.15 m, Tp 2 s; the 100 components over 0.25-1.5 Hz (0.5-3
+    # fp) carry 0.1492 m, the energy of the tails beyond them being left out.
+    sea = SimpleNamespace(hm0=0.15, tp=2.0, gamma=3.3, components=100,
+                          discretisation="uneven", seed=0)
+    text = generated_band(sea)
+    assert "over 0.25 .. 1.5 Hz carry Hm0 = 0.1492 m of the 0.15 m asked" in text, text
+    share = float(re.search(r"spectrum's ([\d.]+) % of energy", text).group(1)) / 100
+    inside = Spectrum(0.15, 2.0, gamma=3.3).energy(0.25, 1.5) * 16 / 0.15**2
+    assert share == pytest.approx(1 - inside, abs=5e-4)

@@ -178,6 +178,10 @@ def _check_wave_model(case, case_path: Path) -> None:
         with printed_warnings():
             check_regular_wave(s.incident.height, s.incident.period, float(depth[0]),
                                s.incident.order, setup.g)
+    elif s.incident is not None:
+        from .waves.spectra import generated_band
+
+        rows.append(("incident sea", generated_band(s.incident)))
     for k, v in rows:
         table.add_row(escape(k), escape(v))
     console.print(table)

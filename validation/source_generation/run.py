@@ -59,13 +59,14 @@ def sea_state(ds: xr.Dataset, data: dict, info: dict) -> dict:
     from hybridflume.analysis.reflection import ReflectionWarning, reflection_analysis
     from hybridflume.analysis.spectral import spectral_parameters, variance_spectrum
     from hybridflume.case.setup import resolve_setup
-    from hybridflume.sph.source_generation import source_components, target_kinematics
+    from hybridflume.sph.source_generation import target_kinematics
+    from hybridflume.waves.spectra import sea_components
 
     case = validate_case(data)
     sg = case.source_generation[0]
     setup = resolve_setup(case)
     fp = 1.0 / sg.tp
-    comp = source_components(sg)
+    comp = sea_components(sg)
     f, a = np.asarray(comp.frequency), np.asarray(comp.amplitude)
     band = (f >= 0.5 * fp) & (f <= 3 * fp)
     kin = target_kinematics(sg, setup, case.numerics.tmax)

@@ -34,7 +34,7 @@ from ..coupling.records import LayeredRecord, read_record
 from ..waves.dispersion import wavelength
 from ..waves.kinematics import StreamFunctionKinematics, irregular_kinematics, stokes_kinematics
 from ..waves.paddle import ramp
-from ..waves.spectra import Components, Spectrum, discretise
+from ..waves.spectra import generated_band, sea_components
 
 SIGMA_LEVELS = 25
 FRAMES_PER_PERIOD = 50
@@ -66,12 +66,6 @@ def weighting(sg: SourceGeneration, xi) -> np.ndarray:
     return np.interp(xi, rows[:, 0], rows[:, 1], left=0.0, right=0.0)
 
 
-def source_components(sg: SourceGeneration) -> Components:
-    """The discretised spectrum of an irregular target (its seed's phases)."""
-    return discretise(Spectrum(sg.hm0, sg.tp, gamma=sg.gamma), sg.components, sg.discretisation,
-                      sg.seed)
-
-
 def zone_width(sg: SourceGeneration, setup: Setup) -> float:
     """Wsg: as given, else one wavelength of the target at the zone's depth (L/Wsg = 1)."""
     if sg.width is not None:
@@ -92,7 +86,7 @@ def target_kinematics(sg: SourceGeneration, setup: Setup, tmax: float):
         return StreamFunctionKinematics(sg.height, sg.period, depth, sg.stream_order, x0=sg.x,
                                         ramp_time=sg.ramp, g=g)
     # Difference frequencies below 1/tmax cannot be a wave within the run (as for the piston).
-    return irregular_kinematics(source_components(sg), depth, sg.order, x0=sg.x,
+    return irregular_kinematics(sea_components(sg), depth, sg.order, x0=sg.x,
                                 ramp_time=sg.ramp, g=g, min_difference_frequency=1.0 / tmax)
 
 
@@ -117,7 +111,7 @@ def return_flow_flux(sg: SourceGeneration, setup: Setup) -> float:
         return 0.0
     depth, g = float(setup.depth(sg.x)), setup.g
     if sg.type == "irregular":
-        comp = source_components(sg)
+        comp = sea_components(sg)
         freq, amp = np.asarray(comp.frequency), np.asarray(comp.amplitude)
     else:
         freq, amp = np.array([1.0 / sg.period]), np.array([0.5 * sg.height])
@@ -131,7 +125,7 @@ def frame_interval(sg: SourceGeneration, kin) -> float:
         # SWASH writes its times in ms (HHMMSS.sss): the spacing to the microsecond.
         return float(np.round(np.median(np.diff(kin.t)), 6))
     if sg.type == "irregular":
-        return 1.0 / (FRAMES_PER_PERIOD * float(np.max(source_components(sg).frequency)))
+        return 1.0 / (FRAMES_PER_PERIOD * float(np.max(sea_components(sg).frequency)))
     return sg.period / (FRAMES_PER_PERIOD * (sg.order if sg.type == "regular" else 4))
 
 
@@ -215,6 +209,8 @@ def zone_summary(zone: SourceZone, index: int, setup: Setup, ps) -> list[tuple[s
         rows.append(("target", f"{sg.type}: H = {height:g} m, T = {sg.wave_period:g} s, "
                      f"L = {length:.4g} m on d = {zone.depth:.4g} m, L/Wsg = "
                      f"{length / zone.width:.3g}, H/dp = {height / setup.dp:.1f}"))
+        if sg.type == "irregular":
+            rows.append(("spectrum", generated_band(sg)))
     else:
         kin = zone.kinematics
         rows.append(("target", f"{sg.source}: {kin.layers} layers, x = {kin.x[0]:g} .. "

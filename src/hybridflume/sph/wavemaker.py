@@ -32,17 +32,10 @@ from ..waves.paddle import (
     ursell_number,
 )
 from ..waves.solitary import SolitaryPaddle
-from ..waves.spectra import Components, Spectrum, discretise
+from ..waves.spectra import generated_band, sea_components
 from .height_loss import expected_height_loss
 
 SOLITARY_SAMPLES = 4001
-
-
-def wavemaker_components(case: Case) -> Components:
-    """The discretised spectrum of an irregular [wavemaker] (its seed's phases)."""
-    w = case.wavemaker
-    return discretise(Spectrum(w.hm0, w.tp, gamma=w.gamma), w.components, w.discretisation,
-                      w.seed)
 
 
 def make_paddle(case: Case, setup: Setup):
@@ -53,7 +46,7 @@ def make_paddle(case: Case, setup: Setup):
         return RegularPaddle(w.height, w.period, depth, w.order, ramp_time=w.ramp, g=g)
     if w.type == "irregular":
         # Difference frequencies below 1/tmax cannot be a wave within the run (subharmonic_stroke).
-        return IrregularPaddle(wavemaker_components(case), depth, w.ramp, w.order, g,
+        return IrregularPaddle(sea_components(w), depth, w.ramp, w.order, g,
                                min_difference_frequency=1.0 / case.numerics.tmax)
     if w.type == "solitary":
         paddle = SolitaryPaddle(w.height, depth, g)
@@ -86,7 +79,7 @@ def target_kinematics(case: Case, setup: Setup) -> HarmonicKinematics | None:
     if w.type == "regular":
         return stokes_kinematics(w.height, w.period, setup.paddle_depth, x0=setup.piston_x,
                                  ramp_time=w.ramp, g=setup.g)
-    return irregular_kinematics(wavemaker_components(case), setup.paddle_depth, w.order,
+    return irregular_kinematics(sea_components(w), setup.paddle_depth, w.order,
                                 x0=setup.piston_x, ramp_time=w.ramp, g=setup.g)
 
 
@@ -155,6 +148,8 @@ def wave_summary(case: Case, setup: Setup, excursion: tuple[float, float]
                      f"kd = {kd:.3f}, Ursell H L^2/d^3 = {ursell_number(height, length, depth):.2f}"
                      f", H/dp = {height / case.numerics.dp:.1f}"))
         found = check_regular_wave(height, period, depth, w.order, setup.g)
+        if w.type == "irregular":
+            rows.append(("spectrum", generated_band(w)))
         rows += expected_height_loss(case, length)
     rows.append(("paddle stroke", f"{excursion[0]:+.4f} .. {excursion[1]:+.4f} m about "
                  f"x = {w.x:g} m"))

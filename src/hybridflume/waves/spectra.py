@@ -177,6 +177,25 @@ def discretise(spectrum: Spectrum, n: int, method: str = "uniform", seed: int = 
                       amplitude=np.sqrt(2 * energy), phase=phase)
 
 
+def sea_components(sea) -> Components:
+    """The components of a case's irregular sea (a [wavemaker], [[source_generation]] or
+    [wave_model.incident] table: hm0, tp, gamma, components, discretisation, seed)."""
+    return discretise(Spectrum(sea.hm0, sea.tp, gamma=sea.gamma), sea.components,
+                      sea.discretisation, sea.seed)
+
+
+def generated_band(sea) -> str:
+    """What the components of a sea carry against what was asked: `check` says it, since
+    the spectrum's tails beyond the band (0.5 fp .. 3 fp) are not generated."""
+    comps = sea_components(sea)
+    lo, hi = comps.frequency[0] - comps.bandwidth[0] / 2, comps.frequency[-1] + \
+        comps.bandwidth[-1] / 2
+    left_out = 1.0 - (comps.hm0 / sea.hm0) ** 2
+    return (f"{len(comps.frequency)} components ({sea.discretisation}, seed {sea.seed}) over "
+            f"{lo:.3g} .. {hi:.3g} Hz carry Hm0 = {comps.hm0:.4g} m of the {sea.hm0:g} m asked: "
+            f"the spectrum's {100 * left_out:.1f} % of energy outside 0.5-3 fp is not generated")
+
+
 def cosine_sum(t, omega, phase, amplitude) -> np.ndarray:
     """sum_n A_n cos(w_n t + p_n) at the times t (any shape), in chunks of the time axis so a
     long record of many terms (N^2/2 pairs of a bound wave) stays within memory."""

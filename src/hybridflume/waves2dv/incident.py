@@ -13,7 +13,7 @@ from __future__ import annotations
 from ..case.schema import IncidentWaves
 from ..case.setup import Setup
 from ..waves.kinematics import HarmonicKinematics, irregular_kinematics, stokes_kinematics
-from ..waves.spectra import Spectrum, discretise
+from ..waves.spectra import sea_components
 
 
 def incident_from_case(settings: IncidentWaves, setup: Setup, depth: float,
@@ -24,8 +24,6 @@ def incident_from_case(settings: IncidentWaves, setup: Setup, depth: float,
     if settings.type == "regular":
         return stokes_kinematics(settings.height, settings.period, depth, settings.order,
                                  x0=setup.x_min, ramp_time=settings.ramp, g=setup.g)
-    spectrum = Spectrum(settings.hm0, settings.tp, gamma=settings.gamma)
-    comps = discretise(spectrum, settings.components, settings.discretisation, settings.seed)
-    return irregular_kinematics(comps, depth, settings.order, x0=setup.x_min,
+    return irregular_kinematics(sea_components(settings), depth, settings.order, x0=setup.x_min,
                                 ramp_time=settings.ramp, g=setup.g,
                                 min_difference_frequency=1.0 / duration)
