@@ -87,11 +87,32 @@ def sweep(campaign_path: Annotated[Path, typer.Argument(metavar="CAMPAIGN")],
     from .campaign.report import write_campaign_report
 
     paths.append(write_campaign_report(campaign, table, out))
+    _print_spread(campaign, table)
     for line in problems:
         _say(line, error=True)
     _say(f"wrote {', '.join(str(p) for p in paths)}")
     if any(r["status"] != "done" for r in ended.values()) or problems:
         raise typer.Exit(1)
+
+
+def _print_spread(campaign, table) -> None:
+    """Each result's ensemble mean and 90 % band for each combination of the other keys."""
+    from rich.table import Table
+
+    from .campaign.report import groups, spread
+
+    if not campaign.collect:
+        return
+    others, by_group = groups(campaign, table)
+    out = Table(title=f"results (ensemble over {campaign.ensemble_key() or 'none'})")
+    for heading in ("result", ", ".join(others) or "members", "n", "mean", "5 %", "95 %"):
+        out.add_column(heading, justify="left" if heading == "result" else "right")
+    for name in campaign.collect:
+        for label, rows in by_group.items():
+            s = spread(table[name].values[rows])
+            out.add_row(name, ", ".join(str(v) for v in label) or "all", str(s["n"]),
+                        *(f"{s[k]:.4g}" for k in ("mean", "p05", "p95")))
+    console.print(out)
 
 
 def _execute(to_run, out, analysis, scheduler, workers, threads, cores, quiet):

@@ -67,7 +67,9 @@ def results_table(campaign: Campaign, members: list[Member], records: dict[int, 
     coords = {"member": index}
     for key in (k for f in campaign.factors() for k in f):
         coords[key] = ("member", np.array([m.parameters[key] for m in members]))
-    table = xr.Dataset(data, coords=coords)
+    table = xr.Dataset(data, coords=coords, attrs={
+        "title": "hybridflume campaign results", "base_case": campaign.case,
+        "ensemble": campaign.ensemble_key() or "none"})
     for name, path in campaign.collect.items():
         table[name].attrs["summary_path"] = path
     return table, list(problems.values())
