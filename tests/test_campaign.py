@@ -130,6 +130,11 @@ def test_members_on_two_workers_equal_the_members_one_by_one_and_never_rerun(tmp
     _, members = load_campaign(path)
     valid = [m for m in members if m.case is not None]
     out = tmp_path / "sweep"
+    listed = runner.invoke(app, ["sweep", str(path), "-o", str(out), "--list"])
+    assert listed.exit_code == 0, listed.output
+    assert "4 to run" in listed.output and "2 invalid" in listed.output
+    assert all(m.key in listed.output for m in members), listed.output
+    assert not out.exists()
     result = runner.invoke(app, ["sweep", str(path), "-o", str(out), "--workers", "2",
                                  "--quiet"])
     # The invalid members are reported with the schema's message; the others all ran.
@@ -214,7 +219,7 @@ def test_members_get_their_host_s_cores_over_the_members_it_runs_at_once():
 
 
 def test_a_member_that_fails_keeps_its_error_and_is_rerun_only_when_asked(tmp_path):
-    from hybridflume.campaign.sweep import plan, run_member
+    from hybridflume.campaign.sweep import plan, prepare, run_member
 
     path = write_campaign(tmp_path, channel_case(),
                           vary={"wave_model.incident.height": [0.03]},
@@ -222,6 +227,7 @@ def test_a_member_that_fails_keeps_its_error_and_is_rerun_only_when_asked(tmp_pa
     campaign, members = load_campaign(path)
     out = tmp_path / "sweep"
     assert [m.index for m in plan(campaign, members, out).to_run] == [0]
+    prepare(members, out)
     record = run_member(members[0].case, str(member_dir(out, members[0])), 1,
                         campaign.analysis)
     assert record["status"] == "failed" and "nowhere" in record["error"], record

@@ -50,12 +50,15 @@ def sweep(campaign_path: Annotated[Path, typer.Argument(metavar="CAMPAIGN")],
           force: Annotated[bool, typer.Option(
               help="run members estimated to take days (never one beyond the memory)")]
           = False,
-          quiet: Annotated[bool, typer.Option(help="no progress bar")] = False) -> None:
+          quiet: Annotated[bool, typer.Option(help="no progress bar")] = False,
+          list_only: Annotated[bool, typer.Option(
+              "--list", help="list the members, their state and estimated run time; run "
+              "nothing")] = False) -> None:
     """Run a campaign: every member of its parameter product in its own run directory, the
     results in one table (results.csv, results.nc) and a report page (report.html)."""
     from .campaign.results import results_table, write_results
     from .campaign.spec import load_campaign
-    from .campaign.sweep import plan
+    from .campaign.sweep import plan, prepare
     from .case.schema import CaseError
     from .io.rundir import available_cores
 
@@ -75,6 +78,10 @@ def sweep(campaign_path: Annotated[Path, typer.Argument(metavar="CAMPAIGN")],
               for s in ("done", "failed", "invalid")}
     _say(f"{campaign_path}: {len(members)} members; {counts['done']} done, {counts['failed']} "
          f"failed before, {counts['invalid']} invalid, {len(the_plan.to_run)} to run; in {out}")
+    if list_only:
+        _print_members(members, ended)
+        return
+    prepare(members, out)
     for m in members:
         if ended.get(m.index, {}).get("status") == "invalid":
             _say(f"member {m.index} ({m.label}) is invalid: {ended[m.index]['error']}",
@@ -93,6 +100,29 @@ def sweep(campaign_path: Annotated[Path, typer.Argument(metavar="CAMPAIGN")],
     _say(f"wrote {', '.join(str(p) for p in paths)}")
     if any(r["status"] != "done" for r in ended.values()) or problems:
         raise typer.Exit(1)
+
+
+def _print_members(members, ended) -> None:
+    from rich.table import Table
+
+    from .case.budget import estimate
+    from .cli import _duration
+
+    out = Table(title="members")
+    for heading in ("member", "parameters", "key", "state", "estimated run time"):
+        out.add_column(heading)
+    total = 0.0
+    for m in members:
+        state = ended.get(m.index, {}).get("status", "to run")
+        cost = "-"
+        if m.case is not None:
+            seconds = estimate(m.case).seconds
+            total += seconds if state == "to run" else 0.0
+            cost = _duration(seconds)
+        out.add_row(str(m.index), escape(m.label), m.key, state, cost)
+    console.print(out)
+    _say(f"to run: {_duration(total)} of run time one after another on this machine "
+         "(check's estimate)")
 
 
 def _print_spread(campaign, table) -> None:

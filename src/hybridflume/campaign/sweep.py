@@ -81,19 +81,13 @@ class SweepPlan:
 
 def plan(campaign: Campaign, members: list[Member], out: Path,
          retry_failed: bool = False) -> SweepPlan:
-    """Prepare each member's directory; a member runs unless it has a result (done with the
-    same analysis options, or failed and not retried) or its case is invalid."""
+    """What to run: a member runs unless it has a result (done with the same analysis options,
+    or failed and not retried) or its case is invalid. Reads the directories only."""
     to_run, records = [], {}
     for m in members:
-        directory = member_dir(out, m)
-        directory.mkdir(parents=True, exist_ok=True)
-        _write_json(directory / "member.json", {"index": m.index, "key": m.key,
-                                                "parameters": m.parameters})
         if m.case is None:
             records[m.index] = {"status": "invalid", "error": m.error}
             continue
-        if not (directory / "case.toml").exists():
-            (directory / "case.toml").write_text(resolved_case_text(m.case))
         record = stored_record(out, m)
         ended = record is not None and (
             record["status"] == "done" and record["analysis"] == campaign.analysis
@@ -103,6 +97,17 @@ def plan(campaign: Campaign, members: list[Member], out: Path,
         else:
             to_run.append(m)
     return SweepPlan(to_run, records)
+
+
+def prepare(members: list[Member], out: Path) -> None:
+    """Each member's directory with its parameters and, when valid, its resolved case."""
+    for m in members:
+        directory = member_dir(out, m)
+        directory.mkdir(parents=True, exist_ok=True)
+        _write_json(directory / "member.json", {"index": m.index, "key": m.key,
+                                                "parameters": m.parameters})
+        if m.case is not None and not (directory / "case.toml").exists():
+            (directory / "case.toml").write_text(resolved_case_text(m.case))
 
 
 def member_threads(client) -> int:
