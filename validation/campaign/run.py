@@ -38,13 +38,13 @@ def main() -> None:
     subprocess.run(command, check=True)
     table = xr.load_dataset(args.output / "results.nc")
     print(f"{'seed':>4} {'Hm0 toe':>8} {'Tm-1,0':>7} {'Kr':>6} {'q [l/s/m]':>10} "
-          f"{'EurOtop q':>10} {'EurOtop 90 % band':>19} {'Ru2% [m]':>9} {'wall [s]':>9}")
+          f"{'EurOtop q':>10} {'EurOtop 90 % band':>19} {'wall [s]':>9}")
     for i in range(table.sizes["member"]):
         r = {name: float(table[name].values[i]) for name in table.data_vars
              if table[name].dtype.kind == "f"}
         print(f"{int(table['source_generation.0.seed'].values[i]):>4} {r['hm0_toe']:8.4f} "
               f"{r['tm10_toe']:7.3f} {r['kr']:6.3f} {r['q']:10.4f} {r['q_eurotop']:10.4f} "
-              f"{r['q_eurotop_5']:9.4f} ..{r['q_eurotop_95']:8.4f} {r['ru2']:9.4f} "
+              f"{r['q_eurotop_5']:9.4f} ..{r['q_eurotop_95']:8.4f} "
               f"{r['wall_seconds']:9.0f}")
     q = table["q"].values
     n = len(q)
