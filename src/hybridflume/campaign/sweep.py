@@ -140,7 +140,8 @@ def execute(members: list[Member], out: Path, analysis: dict, client, threads: i
     from distributed import as_completed
 
     threads = threads or member_threads(client)
-    futures = {client.submit(run_member, m.case, str(member_dir(out, m)), threads, analysis,
+    where = out.resolve()  # a worker elsewhere has its own working directory
+    futures = {client.submit(run_member, m.case, str(member_dir(where, m)), threads, analysis,
                              key=f"member-{m.key}", pure=False): m for m in members}
     records = {}
     for future in as_completed(futures):
