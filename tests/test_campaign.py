@@ -122,6 +122,10 @@ def test_set_dotted_by_index_and_name_and_a_collected_path_that_is_missing():
     with pytest.raises(MissingResult, match=r"elevation has no 'wg9'; there: \['wg1'\]"):
         collected({"elevation": {"wg1": {"hm0": 0.1}}}, "elevation.wg9.hm0")
     assert np.isnan(collected({"reflection": {"Kr": None}}, "reflection.Kr"))
+    with pytest.raises(MissingResult, match=r"is a table, not a number; go on with one of "
+                       r"\['Kr', 'method'\]"):
+        collected({"reflection": {"Kr": 0.1, "method": "x"}}, "reflection")
+    assert collected({"band": [1.0, 2.0]}, "band.1") == 2.0
 
 
 @pytest.mark.slow(seconds=12)

@@ -36,6 +36,8 @@ def collected(summary: dict, path: str) -> float:
         node = node[part]
     if node is None:
         return math.nan  # the analysis found none (e.g. no overtopping event)
+    if isinstance(node, dict):
+        raise MissingResult(f"{path}: is a table, not a number; go on with one of {sorted(node)}")
     if isinstance(node, bool) or not isinstance(node, int | float):
         raise MissingResult(f"{path}: is {node!r}, not a number; give a path to a number")
     return float(node)
