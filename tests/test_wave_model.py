@@ -264,3 +264,32 @@ def test_a_velocity_gauge_reads_at_its_height_as_in_sph(tmp_path):
                                                      rel=0.03)
     assert amp["low"] < mean < amp["high"]
     assert w_high == pytest.approx(w_expected, rel=0.1)
+
+
+def test_the_generating_boundary_returns_the_waves_mass_flux(tmp_path):
+    # Issue 31: the boundary imposed the waves' velocity without the return current, so the
+    # flume (closed beyond its sponge) filled: regular H 0.15 m, T 2 s on d 0.66 m (the
+    # wave_channel template, 2 layers) stood 1.0-1.1 mm above still water at 6-20 m, where
+    # Stokes 2nd order's set-down is -H^2 k / (8 sinh 2kd) = -1.28 mm. With the current
+    # -sum g a^2 / (2 c) / d (Dean & Dalrymple 1991 eq. 7.88) it reads -1.29 .. -1.40 mm.
+    import xarray as xr
+
+    from hybridflume.case.schema import validate_case
+    from hybridflume.runs import open_run
+
+    height, period, depth = 0.15, 2.0, 0.66
+    xs = (6.0, 10.0, 15.0, 20.0)
+    data = {"solver": "wave_model", "numerics": {"tmax": 60.0},
+            "domain": {"bathymetry": [[0.0, -depth], [35.0, -depth]], "x_max": 35.0},
+            "wave_model": {"dx": 0.025, "layers": 2, "sponge_width": 13.57,
+                           "output_interval": 0.05, "profile_interval": 100.0,
+                           "incident": {"type": "regular", "height": height, "period": period,
+                                        "order": 2, "ramp_time": 4.0}},
+            "gauges": [{"name": f"g{x:g}", "kind": "elevation", "x": x} for x in xs]}
+    open_run(validate_case(data), tmp_path / "run", threads=1).run()
+    k = wavenumber(2 * np.pi / period, depth)
+    setdown = -height**2 * k / (8 * np.sinh(2 * k * depth))
+    with xr.open_dataset(tmp_path / "run" / "gauges.nc", decode_times=False) as ds:
+        late = ds["time"].values >= 30.0  # 15 periods, whole
+        means = [float(ds[f"g{x:g}_eta"].values[late][:-1].mean()) for x in xs]
+    assert means == pytest.approx([setdown] * len(xs), abs=3e-4), (means, setdown)

@@ -31,7 +31,7 @@ import numpy as np
 from ..case.schema import Case, SourceGeneration
 from ..case.setup import Setup
 from ..coupling.records import LayeredRecord, read_record
-from ..waves.dispersion import wavelength
+from ..waves.dispersion import free_wave_flux, wavelength
 from ..waves.kinematics import StreamFunctionKinematics, irregular_kinematics, stokes_kinematics
 from ..waves.paddle import ramp
 from ..waves.spectra import generated_band, sea_components
@@ -104,19 +104,16 @@ def generated_target(case: Case, setup: Setup):
 
 
 def return_flow_flux(sg: SourceGeneration, setup: Setup) -> float:
-    """The mean volume flux of the target's free waves per unit width, M/rho = sum g a^2/(2 c)
-    (linear theory, Dean & Dalrymple 1991 eq. 7.88 with E = rho g a^2 / 2), for return_flow;
-    0 for records, whose own model carries its mean flow."""
+    """The mean volume flux of the target's free waves per unit width (`free_wave_flux`), for
+    return_flow; 0 for records, whose own model carries its mean flow."""
     if not sg.return_flow or sg.source is not None:
         return 0.0
-    depth, g = float(setup.depth(sg.x)), setup.g
     if sg.type == "irregular":
         comp = sea_components(sg)
-        freq, amp = np.asarray(comp.frequency), np.asarray(comp.amplitude)
+        freq, amp = comp.frequency, comp.amplitude
     else:
-        freq, amp = np.array([1.0 / sg.period]), np.array([0.5 * sg.height])
-    celerity = np.array([wavelength(1.0 / f, depth, g) * f for f in freq])
-    return float(np.sum(g * amp**2 / (2.0 * celerity)))
+        freq, amp = 1.0 / sg.period, 0.5 * sg.height
+    return free_wave_flux(freq, amp, float(setup.depth(sg.x)), setup.g)
 
 
 def frame_interval(sg: SourceGeneration, kin) -> float:

@@ -37,3 +37,12 @@ def group_velocity_ratio(kd):
     """n = c_g / c = 1/2 (1 + 2 kd / sinh(2 kd))."""
     kd = np.asarray(kd, dtype=float)
     return 0.5 * (1.0 + 2.0 * kd / np.sinh(2.0 * kd))
+
+
+def free_wave_flux(frequency, amplitude, depth: float, g: float = G) -> float:
+    """The mean volume flux per unit width of linear waves, M/rho = sum g a^2 / (2 c)
+    (Dean & Dalrymple 1991 eq. 7.88 with E = rho g a^2 / 2): what a return current carries
+    back in a closed flume."""
+    frequency, amplitude = np.atleast_1d(frequency), np.atleast_1d(amplitude)
+    celerity = np.array([wavelength(1.0 / f, depth, g) * f for f in frequency])
+    return float(np.sum(g * amplitude**2 / (2.0 * celerity)))
