@@ -7,30 +7,37 @@ import numpy as np
 import pytest
 
 from hybridflume.case.schema import CaseError, validate_case
-from hybridflume.sph.awas import AbsorbingPaddle
+from hybridflume.sph.awas import AbsorbingPaddle, LongWaveLaw
 from hybridflume.waves.paddle import RegularPaddle
 
 G, DEPTH, H, T = 9.81, 0.66, 0.15, 2.0
 
 
+def _no_flux(x, t):
+    return 0.0
+
+
 def paddle_with(measured, drift_limit=None, excursion=0.1, interval=0.0, delay=False):
-    """A Wave #1 paddle whose gauge, 0.1 m out, reads measured(x, t, target)."""
+    """A Wave #1 paddle with the long-wave law whose gauge, 0.1 m out, reads
+    measured(x, t, target)."""
     paddle = RegularPaddle(H, T, DEPTH, 2, ramp_time=T)
     target = lambda x, t: 0.5 * H * np.sin(2 * np.pi * t / T)  # noqa: E731
     clock = {"t": 0.0}
-    probe = lambda engine, x: measured(x, clock["t"], target)  # noqa: E731
-    awas = AbsorbingPaddle(paddle, target, probe, 0.0, DEPTH, G, 0.1, interval, excursion,
-                           drift_limit, 5 * T, delay)
+    probe = lambda engine, x: (measured(x, clock["t"], target), 0.0)  # noqa: E731
+    law = LongWaveLaw(DEPTH, G, 0.1 / np.sqrt(G * DEPTH) if delay else 0.0)
+    awas = AbsorbingPaddle(paddle, target, _no_flux, probe, law, 0.0, 0.1, interval,
+                           excursion, drift_limit, 5 * T)
     return awas, paddle, clock
 
 
 def drive(awas, clock, t_end, dt=1e-3):
+    """Rows (time after the step, e then, U_R over the step)."""
     t, path = 0.0, []
     while t < t_end - 1e-12:
         clock["t"] = t
         awas.velocity(t, dt, None)
         t += dt
-        path.append((t, awas.e))
+        path.append((t, awas.e, awas.values[3]))
     return np.array(path)
 
 
@@ -56,7 +63,7 @@ def test_a_reflected_wave_moves_the_paddle_by_its_long_wave_velocity():
     rate = eta_r * np.sqrt(G / DEPTH)
     offset = path[-1, 1] - reference[-1, 1]
     assert offset == pytest.approx(rate * (path[-1, 0] - dt / 2), rel=1e-9)
-    assert awas.values[2] == pytest.approx(rate)
+    assert awas.values[3] == pytest.approx(rate)
 
 
 def test_with_the_delay_the_correction_acts_when_the_wave_reaches_the_face():
@@ -65,16 +72,11 @@ def test_with_the_delay_the_correction_acts_when_the_wave_reaches_the_face():
     eta_r, dt = 0.01, 1e-3
     measured = lambda x, t, target: target(x, t) - (eta_r if t >= 0.5 else 0.0)  # noqa: E731
     awas, _, clock = paddle_with(measured, delay=True)
-    tau, rate, u_r = 0.1 / np.sqrt(G * DEPTH), eta_r * np.sqrt(G / DEPTH), []
-    t = 0.0
-    while t < 1.0:
-        clock["t"] = t
-        awas.velocity(t, dt, None)
-        u_r.append((t, awas.values[2]))
-        t += dt
-    u_r = np.array(u_r)
-    assert np.all(u_r[u_r[:, 0] < 0.5 + tau - dt, 1] == 0.0)
-    assert np.allclose(u_r[u_r[:, 0] > 0.5 + tau + dt, 1], rate)
+    tau, rate = 0.1 / np.sqrt(G * DEPTH), eta_r * np.sqrt(G / DEPTH)
+    path = drive(awas, clock, 1.0, dt)
+    start, u_r = path[:, 0] - dt, path[:, 2]
+    assert np.all(u_r[start < 0.5 + tau - dt] == 0.0)
+    assert np.allclose(u_r[start > 0.5 + tau + dt], rate)
 
 
 def test_a_restored_loop_goes_on_as_the_one_it_was_saved_from():
@@ -114,10 +116,11 @@ def channel_energy_left(absorbing: bool, distance: float = 0.05, delay: bool = T
     eta = 0.005 * np.exp(-((x - 6.0) / 0.5) ** 2)
     u = np.zeros(len(x) + 1)
     u[1:-1] = -np.sqrt(G / depth) * 0.5 * (eta[1:] + eta[:-1])  # running towards -x
-    probe = lambda engine, xg: float(np.interp(xg, x, eta))  # noqa: E731
-    awas = AbsorbingPaddle(_StillPaddle(), lambda xg, t: 0.0, probe, 0.0, depth, G, distance,
-                           0.0, 1.0, None, 1.0, delay)
-    awas.celerity_factor *= sign
+    probe = lambda engine, xg: (float(np.interp(xg, x, eta)), 0.0)  # noqa: E731
+    law = LongWaveLaw(depth, G, distance / c if delay else 0.0)
+    law.factor *= sign
+    awas = AbsorbingPaddle(_StillPaddle(), _no_flux, _no_flux, probe, law, 0.0, distance, 0.0,
+                           1.0, None, 1.0)
 
     def energy():
         return np.sum(G * eta**2 + depth * (0.5 * (u[1:] + u[:-1])) ** 2) * dx / 2
@@ -173,9 +176,14 @@ def test_the_gauge_is_read_every_sample_interval_and_held_between():
         calls.append(t)
         return target(x, t)
 
+    # On a fixed grid of 0.04 s, whatever the steps: at 3 ms steps the readings are the first
+    # step at or after each multiple of 0.04 s (reading again 0.04 s after each would drift to
+    # every 0.042 s, and the dispersive law's taps assume whole intervals).
     awas, _, clock = paddle_with(count, interval=0.04)
-    drive(awas, clock, 1.0)
-    assert len(calls) == pytest.approx(25, abs=1)
+    drive(awas, clock, 1.0, dt=3e-3)
+    assert len(calls) == 25
+    grid = np.arange(25) * 0.04
+    assert np.all((np.array(calls) >= grid - 1e-9) & (np.array(calls) < grid + 3e-3))
 
 
 def test_awas_needs_a_target_wave():
@@ -190,10 +198,12 @@ def test_awas_needs_a_target_wave():
     assert w.absorption.gauge_distance == 0.1 and w.absorption.drift_limit == 0.7
 
 
-def test_an_absorbing_run_records_its_loop_and_resumes_it(tmp_path):
-    # The paddle in an SPH run: gauges.nc carries the measured surface, the target and the
-    # corrections beside the recorded motion; a run stopped and resumed goes on with the
-    # loop's state (displacement, U_C, the held eta_SPH) and ends where one run ends.
+@pytest.mark.parametrize("law", ["long_wave", "dispersive"])
+def test_an_absorbing_run_records_its_loop_and_resumes_it(tmp_path, law):
+    # The paddle in an SPH run: gauges.nc carries the measured surface and flux, the target
+    # and the corrections beside the recorded motion; a run stopped and resumed goes on with
+    # the loop's state (displacement, U_C, the held readings, the filters' samples) and ends
+    # where one run ends.
     import xarray as xr
 
     from hybridflume.io.rundir import load_run_case
@@ -203,7 +213,7 @@ def test_an_absorbing_run_records_its_loop_and_resumes_it(tmp_path):
 
     data = small_dike_case(tmax=0.3)
     data["numerics"]["dp"] = 0.05
-    data["wavemaker"]["awas"] = {"sample_interval": 0.02, "delay": False}
+    data["wavemaker"]["awas"] = {"sample_interval": 0.02, "filter": law}
     data["output"]["checkpoint_every"] = 100
     case = validate_case(data)
     open_run(case, tmp_path / "whole", threads=1).run()
@@ -214,15 +224,114 @@ def test_an_absorbing_run_records_its_loop_and_resumes_it(tmp_path):
     with xr.open_dataset(tmp_path / "whole" / "gauges.nc", decode_times=False) as a, \
             xr.open_dataset(tmp_path / "part" / "gauges.nc", decode_times=False) as b:
         for name in ("wavemaker_dx", "wavemaker_eta_sph", "wavemaker_eta_target",
-                     "wavemaker_u_r", "wavemaker_u_drift"):
+                     "wavemaker_flux_sph", "wavemaker_u_r", "wavemaker_u_drift"):
             assert name in a and np.all(np.isfinite(a[name].values)), name
         np.testing.assert_allclose(a["wavemaker_dx"].values[-1], b["wavemaker_dx"].values[-1],
                                    atol=1e-9)
-        # U_R is what the loop says: the target minus the measured surface, times sqrt(g/d)
-        # (undelayed here; the delay's own test is above).
-        u_r = (a["wavemaker_eta_target"] - a["wavemaker_eta_sph"]).values * np.sqrt(9.81 / 0.3)
-        np.testing.assert_allclose(a["wavemaker_u_r"].values, u_r, atol=1e-9)
+        if law == "long_wave":
+            # U_R is what the loop says: the target minus the measured surface, times
+            # sqrt(g/d) (undelayed here; the delay's own test is above).
+            u_r = (a["wavemaker_eta_target"] - a["wavemaker_eta_sph"]).values * np.sqrt(9.81
+                                                                                      / 0.3)
+            np.testing.assert_allclose(a["wavemaker_u_r"].values, u_r, atol=1e-9)
     from hybridflume.report import write_report
 
     page = write_report(tmp_path / "whole").read_text()
     assert "Moving bodies" in page
+
+
+# The dispersive law (`sph.awas_filter`): the small dike's tank, d = 0.3 m, an irregular sea of
+# Tp 1.2 s sampled every Tp/50 and absorbed up to 3 / Tp.
+D_SMALL, INTERVAL, BAND = 0.3, 0.024, 2.5
+
+
+def long_wave_as_taps(depth, distance, interval, delay=True):
+    """Eq. 13 (U_R = -sqrt(g/d) eta_r, taken distance / sqrt(g d) earlier) as surface taps
+    of the same sampled, held form, for the linear loop of `closed_loop`."""
+    from hybridflume.sph.awas_filter import AbsorberFilter
+
+    taps = np.zeros(400)
+    lag = (distance / np.sqrt(G * depth) if delay else 0.0) / interval - 0.5
+    n = max(int(np.floor(lag)), 0)
+    frac = min(max(lag - n, 0.0), 1.0)
+    taps[n], taps[n + 1] = -(1 - frac) * np.sqrt(G / depth), -frac * np.sqrt(G / depth)
+    return AbsorberFilter(depth, distance, interval, BAND, G, taps, np.zeros(400),
+                          np.zeros(400))
+
+
+def test_the_dispersive_law_absorbs_the_sea_where_the_long_wave_law_resonates():
+    # Linear theory of the loop (the paddle, the wave coming in, its reflection from the face,
+    # the evanescent modes): the long-wave law with its delay, on the seed's gauge 4 h out
+    # (0.204 m at dp 0.03), comes within 0.25 of resonance and sends back more than 3 times
+    # what comes in between 1 and 2 Hz; the dispersive law with its gauge 1.5 d out reflects
+    # under 3 % up to its band and at most 1.15 times anywhere, its errors amplified less than
+    # 1.12 times.
+    from hybridflume.sph.awas_filter import design_absorber
+
+    f = np.linspace(0.02, 0.5 / INTERVAL, 4000)
+    reflection, _, margin = long_wave_as_taps(D_SMALL, 0.204, INTERVAL).closed_loop(f)
+    assert margin.min() < 0.25
+    assert np.abs(reflection[(f > 1.0) & (f < 2.0)]).max() > 3.0
+    absorber = design_absorber(D_SMALL, 1.5 * D_SMALL, INTERVAL, BAND, G)
+    reflection, generation, margin = absorber.closed_loop(f)
+    assert np.abs(reflection[f <= BAND]).max() < 0.03
+    assert np.abs(reflection).max() < 1.15 and margin.min() > 0.9
+    assert np.abs(generation[f <= BAND]).max() < 0.01  # its own near field is not a wave
+    assert absorber.absorbing_band(0.1) > BAND
+
+
+def test_the_long_wave_law_absorbs_long_waves_in_the_loop_formula():
+    # The formula's long-wave limit: on 2 cm of water a 0.05-0.2 Hz wave is a long wave, and
+    # the delayed eq. 13 absorbs it to the hold's half-sample lag.
+    f = np.array([0.05, 0.1, 0.2])
+    reflection, _, _ = long_wave_as_taps(0.02, 0.05, 0.01).closed_loop(f)
+    assert np.abs(reflection).max() < 0.03
+
+
+def dispersive_response(frequency: float, incoming: bool, distance=1.5 * D_SMALL):
+    """U_R of the dispersive paddle (still, no target) whose gauge reads a linear wave of
+    1 cm running towards it (incoming) or away from it: its surface and flux q = -+ c eta,
+    at the moving gauge; (complex U_R amplitude at the gauge's phase, the gauge's amplitude)."""
+    from dataclasses import replace
+
+    from hybridflume.sph.awas import DispersiveLaw
+    from hybridflume.sph.awas_filter import design_absorber
+    from hybridflume.waves.dispersion import wavenumber
+
+    omega = 2 * np.pi * frequency
+    k = wavenumber(omega, D_SMALL)
+    sign = 1.0 if incoming else -1.0
+    clock = {"t": 0.0}
+
+    def probe(engine, x):
+        eta = 0.01 * np.cos(omega * clock["t"] + sign * k * x)
+        return eta, -sign * omega / k * eta
+
+    # This gauge sees no near field of the paddle, so the filter that takes it off is off.
+    absorber = design_absorber(D_SMALL, distance, INTERVAL, BAND, G)
+    law = DispersiveLaw(replace(absorber, velocity_taps=0.0 * absorber.velocity_taps))
+    awas = AbsorbingPaddle(_StillPaddle(), _no_flux, _no_flux, probe, law, 0.0, distance,
+                           INTERVAL, 1.0, None, 1.0)
+    dt = 2e-3
+    path = drive(awas, clock, 12.0, dt)
+    start = path[:, 0] - dt
+    late = start > 6.0  # the filters' memory and the start are behind
+    basis = np.column_stack([np.cos(omega * start[late]), np.sin(omega * start[late])])
+    c, s = np.linalg.lstsq(basis, path[late, 2], rcond=None)[0]
+    return complex(c, -s) * np.exp(-1j * sign * k * distance), k
+
+
+@pytest.mark.parametrize("frequency", [0.4, 1.0, 2.0])
+def test_the_dispersive_paddle_cancels_a_wave_coming_in_and_ignores_one_going_out(frequency):
+    # Against linear theory in the time domain, through the sampled and held filters: the
+    # paddle moving with U_R makes Biesel's wave P U_R at the face, which must cancel the
+    # incoming 1 cm there (a e^(-ikx) = -P U_R, x the gauge's distance), the whole of it;
+    # an outgoing wave at the gauge moves the paddle less than 3 % as much.
+    from hybridflume.waves.piston_field import piston_field
+
+    u_in, k = dispersive_response(frequency, incoming=True)
+    p = abs(piston_field(2 * np.pi * frequency, D_SMALL, 0.0).eta_progressive)
+    wave_at_face = 0.01 * np.exp(-1j * k * 1.5 * D_SMALL)
+    assert abs(wave_at_face + p * u_in) < 0.03 * 0.01
+    u_out, _ = dispersive_response(frequency, incoming=False)
+    assert abs(u_out) < 0.03 * abs(u_in)

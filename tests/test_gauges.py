@@ -7,7 +7,13 @@ from hybridflume.case.geometry import FLUID
 from hybridflume.case.schema import validate_case
 from hybridflume.case.setup import resolve_setup
 from hybridflume.sph import SPHModel
-from hybridflume.sph.gauges import GaugeSet, runup_stations, surface_elevation, waterline
+from hybridflume.sph.gauges import (
+    ElevationProbe,
+    GaugeSet,
+    runup_stations,
+    surface_elevation,
+    waterline,
+)
 
 from conftest import dam_break_case, tank_case
 
@@ -34,6 +40,20 @@ def test_shepard_interpolation_reproduces_a_uniform_field():
     v = _values(model, gauges)
     assert v["v_u"] == pytest.approx(0.3, rel=1e-6) and v["v_w"] == pytest.approx(-0.1, rel=1e-6)
     assert np.isnan(v["dry_u"])
+
+
+def test_the_awas_probe_reads_the_surface_and_the_flux_of_a_uniform_stream():
+    # The absorbing paddle's eyes (`sph.awas`): water 0.3 m deep moving at 1 m/s carries
+    # 0.3 m^2/s through any section. The column integral of the kernel sums catches it to
+    # 0.5 % (the kernels reaching into the bed are summed inside it, those over the surface
+    # above it); stopped at the still water level it would miss 6 % at this dp.
+    model, _ = _gauges(tank_case(depth=0.3, length=1.2, dp=0.03), [])
+    state = model.state()
+    state["vx"][state["type"] == FLUID] = 1.0
+    model.restore(state)
+    eta, flux = ElevationProbe(model.setup, model.particles.box[3])(model.engine, 0.6)
+    assert abs(eta) < 0.003
+    assert flux == pytest.approx(0.3, rel=0.005)
 
 
 def test_elevation_gauge_finds_the_column_top_and_dry_bed():

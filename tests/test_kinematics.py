@@ -112,6 +112,25 @@ def _write_stokes_record(path, x, t, layers):
     writer.close()
 
 
+def test_the_flux_of_a_harmonic_sea_balances_its_surface_and_is_its_layers_at_first_order():
+    # The AWAS target's flux (`sph.awas`): dq/dx = -d(eta)/dt for every mode, the bound long
+    # wave included, and for the linear sea the depth-averaged velocity times d.
+    comps = discretise(Spectrum(0.1, 2.0), 24, "uneven", seed=2)
+    kin = irregular_kinematics(comps, D, order=2)
+    x, _, t = _points(200)
+    e = 1e-5
+    dqdx = (kin.flux(x + e, t) - kin.flux(x - e, t)) / (2 * e)
+    detadt = (kin.eta(x, t + e) - kin.eta(x, t - e)) / (2 * e)
+    assert np.abs(dqdx + detadt).max() < 1e-6 * np.abs(detadt).max()
+    linear = irregular_kinematics(comps, D, order=1)
+    np.testing.assert_allclose(linear.flux(x, t), D * linear.layer_velocity(x, t, 1)[..., 0],
+                               atol=1e-12)
+    # Stokes: its second harmonic moves with the wave, so the flux is c eta.
+    stokes, wave = stokes_kinematics(H, T, D), StokesWave(H, T, D)
+    np.testing.assert_allclose(stokes.flux(x, t), wave.omega / wave.k * stokes.eta(x, t),
+                               atol=1e-12)
+
+
 def test_stokes_written_as_an_export_and_read_back_is_stokes_within_the_bound(tmp_path):
     dx, dt, layers = 0.05, 0.02, 8
     x = np.arange(0.0, 6.0 + 1e-9, dx)
@@ -133,6 +152,14 @@ def test_stokes_written_as_an_export_and_read_back_is_stokes_within_the_bound(tm
     assert np.abs(u - u_ref).max() < u_bound * u_scale
     assert np.abs(w - w_ref).max() < u_bound * u_scale
     assert u_bound * u_scale < 0.02 * u_scale     # the bound itself is tight: 2 % of u
+    # The record's flux, (d + eta) times its layers' mean, is the flux of the column it was
+    # written from, bed to surface, to the interpolation's bound.
+    nodes, weights = np.polynomial.legendre.leggauss(12)
+    column = D + kin.eta(xs, ts)
+    z = -D + column[:, None] * (0.5 + 0.5 * nodes)
+    through = 0.5 * column * np.sum(kin.velocity(xs[:, None], z, ts[:, None])[0] * weights, 1)
+    flux_scale = wave.omega / wave.k * 0.5 * H
+    assert np.abs(record.flux(xs, ts) - through).max() < 2 * u_bound * flux_scale
     # Reading the layers upside down (bed for surface) would be far outside it.
     assert np.abs(u_ref - record.velocity(xs, -D - zs - 0.5 * H, ts)[0]).max() > \
         5 * u_bound * u_scale

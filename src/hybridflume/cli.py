@@ -131,10 +131,10 @@ def _wavemaker_rows(case, setup, case_path: Path) -> list[tuple[str, str]]:
         try:
             excursion = paddle_excursion(case, make_paddle(case, setup))
             check_piston_room(case, setup, excursion)
+            rows, _ = wave_summary(case, setup, excursion)
         except ValueError as err:
             _invalid(case_path, err)
             raise typer.Exit(2) from None
-        rows, _ = wave_summary(case, setup, excursion)
     return rows
 
 

@@ -330,19 +330,26 @@ class IncidentWaves(_WaveParameters):
 
 class ActiveAbsorption(_Strict):
     """Active wave absorption at the piston (AWAS, seed appendix D section 3.3, eqs. 12-16):
-    the surface measured in front of the paddle corrects its velocity by
-    U_R = (eta_target - eta_SPH) sqrt(g / d); drift correction pulls it back to its rest
-    position once it passes a fraction of its stroke."""
+    what is measured in front of the paddle, less the target wave there, corrects its velocity
+    (`sph.awas`); drift correction pulls it back to its rest position once it passes a fraction
+    of its stroke."""
 
+    filter: Literal["dispersive", "long_wave", "long_wave_delayed"] = Field(
+        "dispersive", description="the correction law: 'dispersive' separates the wave coming "
+        "back by the surface and flux at the gauge and absorbs it with Biesel's transfer at "
+        "any depth (`sph.awas_filter`); 'long_wave' is the seed's U_R = (eta_target - "
+        "eta_SPH) sqrt(g / d) at once; 'long_wave_delayed' the same delayed by the travel "
+        "time from the gauge to the face")
     gauge_distance: float | None = Field(
-        None, gt=0, description="eta_SPH measured this far in front of the moving piston face "
-        "[m]; default 4 h (the seed: clear of the paddle's neighbours)")
+        None, gt=0, description="the gauge this far in front of the moving piston face [m]; "
+        "default 1.5 d for 'dispersive' (what its causal filters need), 4 h for the long-wave "
+        "laws (the seed: clear of the paddle's neighbours)")
     sample_interval: float | None = Field(
-        None, gt=0, description="time between measurements of eta_SPH [s]; default T/50 "
-        "(T the period or Tp)")
-    delay: bool = Field(True, description="use the surface measured gauge_distance / sqrt(g d) "
-                        "earlier: the time a reflected wave takes from the gauge to the face "
-                        "(`sph.awas`); false: at once, as the seed")
+        None, gt=0, description="time between readings of the gauge [s]; default T/50 (T the "
+        "period or Tp)")
+    band: float | None = Field(
+        None, gt=0, description="'dispersive': absorb up to this frequency [Hz], tapering to "
+        "none at twice it; default 3 / T")
     drift_correction: bool = Field(True, description="pull the paddle back to rest when it "
                                    "drifts (the seed's drift correction)")
     drift_limit: float = Field(0.8, gt=0, lt=1, description="fraction of the paddle's largest "

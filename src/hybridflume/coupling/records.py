@@ -114,6 +114,13 @@ class LayeredRecord:
         w_faces = self._field(self._w, *idx)
         return mean_preserving_profile(sigma, u_layers), interface_profile(sigma, w_faces)
 
+    def flux(self, x, t):
+        """The layers share d + eta equally: (d + eta) times their mean velocity."""
+        x, t = np.broadcast_arrays(np.asarray(x, dtype=float), np.asarray(t, dtype=float))
+        idx = self._weights(x, t)
+        d = np.interp(x, self.x, self.depth_x)
+        return (d + self._field(self._eta, *idx)) * np.mean(self._field(self._u, *idx), axis=-1)
+
     def layer_velocity(self, x, t, layers: int):
         """The recorded layer means when K matches the record's, else the profile of
         :meth:`velocity` averaged over K equal still-water layers."""

@@ -117,16 +117,22 @@ class GaugeSet:
 
 
 class ElevationProbe:
-    """The elevation gauge's measurement at any x, on demand (a closed-loop paddle's eyes):
-    the column of points every dp/2 from the bed to the top, one kernel-sum call."""
+    """A closed-loop paddle's eyes at any x, on demand, from one kernel-sum call on a column of
+    points every dp/2 from 2h below the bed to 2h above the top: the elevation gauge's surface,
+    and the volume flux through the whole depth, the column integral of sum_b V_b u_b W, which
+    is sum_b V_b u_b W1(x - x_b) with W1 the kernel's marginal: the flux smoothed in x alone
+    (the points inside the bed catch the kernels of the particles next to it)."""
 
     def __init__(self, setup: Setup, z_top: float):
         self.setup, self.z_top = setup, z_top
 
-    def __call__(self, engine, x: float) -> float:
-        z = np.arange(float(self.setup.bed(x)), self.z_top + self.setup.dp, 0.5 * self.setup.dp)
+    def __call__(self, engine, x: float) -> tuple[float, float]:
+        """(eta [m], flux [m^2/s])."""
+        s = self.setup
+        z = np.arange(float(s.bed(x)) - 2.0 * s.h, self.z_top + 2.0 * s.h, 0.5 * s.dp)
         sums = engine.sample(np.full(z.shape, float(x)), z).reshape(-1, 4)
-        return surface_elevation(z, sums[:, 0]) - self.setup.still_water_level
+        return (surface_elevation(z, sums[:, 0]) - s.still_water_level,
+                float(np.trapezoid(sums[:, 1], z)))
 
 
 def surface_elevation(z: np.ndarray, fraction: np.ndarray) -> float:

@@ -85,21 +85,63 @@ def target_kinematics(case: Case, setup: Setup) -> HarmonicKinematics | None:
 
 def absorbing_paddle(case: Case, setup: Setup, particles, paddle, excursion):
     """The [wavemaker] with awas on: the paddle in closed loop (`sph.awas`), its target the
-    wave of :func:`target_kinematics`, its gauge and sampling by the settings' defaults."""
+    wave of :func:`target_kinematics`, its law of :func:`absorption_law`."""
     from .awas import AbsorbingPaddle
     from .gauges import ElevationProbe
 
     a = case.wavemaker.absorption
     target = target_kinematics(case, setup)
     period = generation_period(case, setup, target, paddle)
+    law, distance, interval = absorption_law(case, setup, paddle, excursion, target)
     return AbsorbingPaddle(
-        paddle, target.eta, ElevationProbe(setup, particles.box[3]),
-        setup.piston_x, setup.paddle_depth, setup.g,
-        a.gauge_distance if a.gauge_distance is not None else 4.0 * setup.h,
-        a.sample_interval if a.sample_interval is not None else period / 50.0,
-        max(abs(excursion[0]), abs(excursion[1])),
+        paddle, target.eta, target.flux, ElevationProbe(setup, particles.box[3]), law,
+        setup.piston_x, distance, interval, max(abs(excursion[0]), abs(excursion[1])),
         a.drift_limit if a.drift_correction else None,
-        a.drift_time if a.drift_time is not None else 5.0 * period, a.delay)
+        a.drift_time if a.drift_time is not None else 5.0 * period)
+
+
+def absorption_law(case: Case, setup: Setup, paddle, excursion, target=None):
+    """(law, gauge distance [m], sample interval [s]) of [wavemaker.awas] by its settings'
+    defaults, its gauge checked (:func:`check_awas_gauge`)."""
+    from .awas import DispersiveLaw, LongWaveLaw
+    from .awas_filter import design_absorber
+
+    a = case.wavemaker.absorption
+    period = generation_period(case, setup, target, paddle)
+    depth, dispersive = setup.paddle_depth, a.filter == "dispersive"
+    distance = a.gauge_distance if a.gauge_distance is not None else (
+        1.5 * depth if dispersive else 4.0 * setup.h)
+    check_awas_gauge(setup, distance, 2.0 * max(abs(excursion[0]), abs(excursion[1])),
+                     moving=not dispersive)
+    interval = a.sample_interval if a.sample_interval is not None else period / 50.0
+    if dispersive:
+        band = a.band if a.band is not None else 3.0 / period
+        return DispersiveLaw(design_absorber(depth, distance, interval, band, setup.g)), \
+            distance, interval
+    delay = distance / np.sqrt(setup.g * depth) if a.filter == "long_wave_delayed" else 0.0
+    return LongWaveLaw(depth, setup.g, delay), distance, interval
+
+
+def check_awas_gauge(setup: Setup, distance: float, reach: float, moving: bool) -> None:
+    """The AWAS gauge reads linear waves on the paddle's depth (the laws' premise): the depth
+    from the piston's rest position to the gauge, as far as the paddle may go forward (reach,
+    for a gauge that moves with it), must stay within 10 % of the paddle's; a gauge standing
+    still must stay clear of the face's kernel at its farthest (reach + 2 h)."""
+    if not moving and distance < reach + 2.0 * setup.h:
+        raise ValueError(
+            f"wavemaker.awas.gauge_distance = {distance:g} m: the paddle may come {reach:.3f} m "
+            f"forward (twice its open-loop excursion, with AWAS), and the dispersive law's "
+            f"gauge stands still; give at least {reach + 2.0 * setup.h:.3f} m")
+    x = np.linspace(setup.piston_x, setup.piston_x + distance + (reach if moving else 0.0), 200)
+    change = np.abs(np.asarray(setup.depth(x), dtype=float) - setup.paddle_depth)
+    if change.max() > 0.1 * setup.paddle_depth:
+        where = float(x[np.argmax(change > 0.1 * setup.paddle_depth)])
+        raise ValueError(
+            f"wavemaker.awas.gauge_distance = {distance:g} m: the depth in front of the piston "
+            f"changes by more than 10 % before the gauge (at x = {where:.3f} m, with the "
+            f"paddle up to {reach:.3f} m forward); give a gauge_distance below "
+            f"{max(where - setup.piston_x - reach, 0.0):.3f} m or start the slope farther from "
+            "the piston")
 
 
 def generation_period(case: Case, setup: Setup, target: HarmonicKinematics | None = None,
@@ -155,12 +197,21 @@ def wave_summary(case: Case, setup: Setup, excursion: tuple[float, float]
                  f"x = {w.x:g} m"))
     a = w.absorption
     if a is not None:
+        law, distance, interval = absorption_law(case, setup, make_paddle(case, setup),
+                                                 excursion)
         period = generation_period(case, setup)
-        distance = a.gauge_distance if a.gauge_distance is not None else 4.0 * setup.h
-        interval = a.sample_interval if a.sample_interval is not None else period / 50.0
         drift = (f"drift correction from {100 * a.drift_limit:.0f} % of the stroke, time "
                  f"scale {a.drift_time if a.drift_time is not None else 5 * period:g} s"
                  if a.drift_correction else "no drift correction")
-        rows.append(("active absorption", f"AWAS: eta_SPH {distance:.3g} m in front of the "
-                     f"moving face every {interval:.3g} s, U_R = eta_R sqrt(g/d); {drift}"))
+        if a.filter == "dispersive":
+            absorber = law.absorber
+            how = (f"surface and flux {distance:.3g} m from the face at rest, every "
+                   f"{interval:.3g} s; linear theory: |R| < 2 % up to "
+                   f"{absorber.absorbing_band(0.02):.2f} Hz, < 10 % up to "
+                   f"{absorber.absorbing_band(0.1):.2f} Hz")
+        else:
+            how = (f"eta_SPH {distance:.3g} m in front of the moving face every {interval:.3g} "
+                   f"s, U_R = eta_R sqrt(g/d)" + (f" {law.delay:.3g} s later" if law.delay
+                                                  else ""))
+        rows.append(("active absorption", f"AWAS ({a.filter}): {how}; {drift}"))
     return rows, found

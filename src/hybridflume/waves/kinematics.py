@@ -56,6 +56,10 @@ class Kinematics(Protocol):
         """u averaged over each of K equal layers, [..., K] bottom to top [m/s]."""
         ...
 
+    def flux(self, x, t) -> np.ndarray:
+        """Volume flux from the bed to the surface [m^2/s]."""
+        ...
+
 
 def layer_average(kin, x, t, layers: int, depth: float) -> np.ndarray:
     """u of `kin` averaged over K equal still-water layers by Gauss-Legendre quadrature
@@ -114,6 +118,16 @@ class HarmonicKinematics:
                                               axis=-1)
         r = self._ramp(t)
         return np.broadcast_to(r * u, shape), np.broadcast_to(r * w, shape)
+
+    def flux(self, x, t):
+        """The flux that balances the surface mode by mode (dq/dx = -d(eta)/dt): each mode a
+        form moving at W/K with flux (W/K) eta_m, so a progressive wave of permanent form has
+        c eta, its bound harmonics moving with it. No mean flux: the Stokes drift's, which a
+        closed flume's return current cancels, is left out."""
+        celerity = np.divide(self.omega, self.k, out=np.zeros_like(self.omega),
+                             where=self.k != 0)
+        return self._ramp(t) * np.sum(celerity * self.eta_amp * np.cos(self._theta(x, t)),
+                                      axis=-1)
 
     def layer_profile(self, layers: int) -> np.ndarray:
         """[mode, layer]: P averaged exactly over each of K equal still-water layers, bottom to
@@ -248,3 +262,7 @@ class StreamFunctionKinematics:
 
     def layer_velocity(self, x, t, layers: int):
         return layer_average(self, x, t, layers, self.depth)
+
+    def flux(self, x, t):
+        """c eta: steady in the frame moving with c, and no mean flux (a closed flume's)."""
+        return self.wave.c * self.eta(x, t)

@@ -34,7 +34,9 @@ class WaveWarning(UserWarning):
 def biesel_height_to_stroke(kd):
     """m1 = H / S0 of a piston wavemaker (Biesel & Suquet 1951; seed appendix D eq. 6)."""
     kd = np.asarray(kd, dtype=float)
-    return 2 * np.sinh(kd) ** 2 / (np.sinh(kd) * np.cosh(kd) + kd)
+    # The same ratio divided through by sinh(kd) cosh(kd): finite for deep water too.
+    with np.errstate(over="ignore"):
+        return 2 * np.tanh(kd) / (1 + 2 * kd / np.sinh(2 * kd))
 
 
 def madsen_second_order_amplitude(height: float, depth: float, kd: float) -> float:
