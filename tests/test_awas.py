@@ -291,7 +291,8 @@ def test_the_long_wave_law_absorbs_long_waves_in_the_loop_formula():
 def dispersive_response(frequency: float, incoming: bool, distance=1.5 * D_SMALL):
     """U_R of the dispersive paddle (still, no target) whose gauge reads a linear wave of
     1 cm running towards it (incoming) or away from it: its surface and flux q = -+ c eta,
-    at the moving gauge; (complex U_R amplitude at the gauge's phase, the gauge's amplitude)."""
+    at the gauge; (complex U_R amplitude at the gauge's phase, k, the face's mean position).
+    The drift time is the default 5 periods."""
     from dataclasses import replace
 
     from hybridflume.sph.awas import DispersiveLaw
@@ -311,27 +312,30 @@ def dispersive_response(frequency: float, incoming: bool, distance=1.5 * D_SMALL
     absorber = design_absorber(D_SMALL, distance, INTERVAL, BAND, G)
     law = DispersiveLaw(replace(absorber, velocity_taps=0.0 * absorber.velocity_taps))
     awas = AbsorbingPaddle(_StillPaddle(), _no_flux, _no_flux, probe, law, 0.0, distance,
-                           INTERVAL, 1.0, None, 1.0)
+                           INTERVAL, 1.0, None, 2.0)
     dt = 2e-3
-    path = drive(awas, clock, 12.0, dt)
+    path = drive(awas, clock, 20.0, dt)
     start = path[:, 0] - dt
-    late = start > 6.0  # the filters' memory and the start are behind
+    late = start > 10.0  # the filters' memory and the start are behind
     basis = np.column_stack([np.cos(omega * start[late]), np.sin(omega * start[late])])
     c, s = np.linalg.lstsq(basis, path[late, 2], rcond=None)[0]
-    return complex(c, -s) * np.exp(-1j * sign * k * distance), k
+    return complex(c, -s) * np.exp(-1j * sign * k * distance), k, path[late, 1].mean()
 
 
 @pytest.mark.parametrize("frequency", [0.4, 1.0, 2.0])
 def test_the_dispersive_paddle_cancels_a_wave_coming_in_and_ignores_one_going_out(frequency):
     # Against linear theory in the time domain, through the sampled and held filters: the
     # paddle moving with U_R makes Biesel's wave P U_R at the face, which must cancel the
-    # incoming 1 cm there (a e^(-ikx) = -P U_R, x the gauge's distance), the whole of it;
-    # an outgoing wave at the gauge moves the paddle less than 3 % as much.
+    # incoming 1 cm there, the whole of it. The start leaves the face 3-15 mm forward of rest
+    # (e_m), and the gauge goes with that mean: the wave to cancel is the one at e_m,
+    # a e^(ik(e_m - x)) = -P U_R, x the gauge's distance; cancelling it at the rest position
+    # instead would miss by k e_m, 2-4 % of the wave. An outgoing wave at the gauge moves the
+    # paddle less than 3 % as much.
     from hybridflume.waves.piston_field import piston_field
 
-    u_in, k = dispersive_response(frequency, incoming=True)
+    u_in, k, e_mean = dispersive_response(frequency, incoming=True)
     p = abs(piston_field(2 * np.pi * frequency, D_SMALL, 0.0).eta_progressive)
-    wave_at_face = 0.01 * np.exp(-1j * k * 1.5 * D_SMALL)
+    wave_at_face = 0.01 * np.exp(1j * k * (e_mean - 1.5 * D_SMALL))
     assert abs(wave_at_face + p * u_in) < 0.03 * 0.01
-    u_out, _ = dispersive_response(frequency, incoming=False)
+    u_out, _, _ = dispersive_response(frequency, incoming=False)
     assert abs(u_out) < 0.03 * abs(u_in)

@@ -63,7 +63,7 @@ class LongWaveLaw:
     """Eqs. 12-13: U_R = sqrt(g/d) (eta_I - eta_SPH), at once or `delay` later; its gauge
     moves with the face, as the seed's 4 h in front of it."""
 
-    gauge_moves = True
+    gauge_follows_mean = False
 
     def __init__(self, depth: float, g: float, delay: float):
         self.factor, self.delay = float(np.sqrt(g / depth)), delay
@@ -90,12 +90,15 @@ class LongWaveLaw:
 
 class DispersiveLaw:
     """`sph.awas_filter`: U_R from the last samples of the surface and flux residuals and of the
-    paddle's velocity, updated at each sample and held in between. Its gauge stands still
-    `distance` from the face's rest position, where linear wavemaker theory has it: one moving
-    with the face would see the wave's phase shifted by k e (3 degrees at 1 Hz for a 1 cm
-    stroke on d 0.3 m), and a real paddle's stroke is tens of centimetres."""
+    paddle's velocity, updated at each sample and held in between. Its gauge stands `distance`
+    from the face's mean position (its displacement averaged over drift_time), where linear
+    wavemaker theory has the face: one moving with the face reads the wave at a shifting
+    phase k e, whose products with the wave make a mean and a second harmonic that move the
+    paddle (3 degrees of error at 1 Hz for a 1 cm stroke on d 0.3 m, in tests/test_awas.py);
+    one standing still sees the face drift, as it does in a standing wave (4 cm at Wave #1's
+    wall), and the law's e^(-ikx) go wrong by k times that."""
 
-    gauge_moves = False
+    gauge_follows_mean = True
 
     def __init__(self, absorber: AbsorberFilter):
         self.absorber = absorber
@@ -134,6 +137,7 @@ class AbsorbingPaddle:
         self.interval = sample_interval
         self.excursion, self.drift_limit, self.drift_time = excursion, drift_limit, drift_time
         self.e = 0.0           # displacement from rest [m]
+        self.e_mean = 0.0      # e averaged over drift_time [m]
         self.u_c = 0.0         # U_C at the current time [m/s]
         self.eta_sph = self.flux_sph = 0.0
         self.next_sample = 0.0
@@ -147,7 +151,8 @@ class AbsorbingPaddle:
         return float(-s * self.e / self.drift_time)
 
     def velocity(self, t: float, dt: float, engine) -> tuple[float, float]:
-        x_gauge = self.x_face + self.distance + (self.e if self.law.gauge_moves else 0.0)
+        x_gauge = self.x_face + self.distance + (self.e_mean if self.law.gauge_follows_mean
+                                                  else self.e)
         sampled = t >= self.next_sample - 1e-12
         if sampled:
             eta, flux = self.probe(engine, x_gauge)
@@ -165,6 +170,7 @@ class AbsorbingPaddle:
         u_next = float(self.paddle.velocity(t)) + u_r + u_d
         v = 0.5 * (u_next + self.u_c)
         self.e += v * dt
+        self.e_mean += (self.e - self.e_mean) * min(dt / self.drift_time, 1.0)
         self.u_c = u_next
         self.values = np.array([self.eta_sph, eta_i, self.flux_sph, u_r, u_d])
         return v, 0.0
@@ -175,10 +181,10 @@ class AbsorbingPaddle:
                               {"body": self.name}) for q, units, long_name in RECORDED]
 
     def state(self) -> dict:
-        return {"awas": np.array([self.e, self.u_c, self.eta_sph, self.flux_sph,
+        return {"awas": np.array([self.e, self.e_mean, self.u_c, self.eta_sph, self.flux_sph,
                                   self.next_sample]), **self.law.state()}
 
     def restore(self, state: dict) -> None:
-        self.e, self.u_c, self.eta_sph, self.flux_sph, self.next_sample = (
+        self.e, self.e_mean, self.u_c, self.eta_sph, self.flux_sph, self.next_sample = (
             float(v) for v in state["awas"])
         self.law.restore(state)

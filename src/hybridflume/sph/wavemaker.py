@@ -124,15 +124,15 @@ def absorption_law(case: Case, setup: Setup, paddle, excursion, target=None):
 
 def check_awas_gauge(setup: Setup, distance: float, reach: float, moving: bool) -> None:
     """The AWAS gauge reads linear waves on the paddle's depth (the laws' premise): the depth
-    from the piston's rest position to the gauge, as far as the paddle may go forward (reach,
-    for a gauge that moves with it), must stay within 10 % of the paddle's; a gauge standing
-    still must stay clear of the face's kernel at its farthest (reach + 2 h)."""
+    from the piston's rest position to the gauge, as far as the paddle may go forward (reach),
+    must stay within 10 % of the paddle's; a gauge that follows only the face's mean position
+    must stay clear of the face's kernel as it swings (reach + 2 h)."""
     if not moving and distance < reach + 2.0 * setup.h:
         raise ValueError(
             f"wavemaker.awas.gauge_distance = {distance:g} m: the paddle may come {reach:.3f} m "
             f"forward (twice its open-loop excursion, with AWAS), and the dispersive law's "
-            f"gauge stands still; give at least {reach + 2.0 * setup.h:.3f} m")
-    x = np.linspace(setup.piston_x, setup.piston_x + distance + (reach if moving else 0.0), 200)
+            f"gauge follows only its mean position; give at least {reach + 2.0 * setup.h:.3f} m")
+    x = np.linspace(setup.piston_x, setup.piston_x + distance + reach, 200)
     change = np.abs(np.asarray(setup.depth(x), dtype=float) - setup.paddle_depth)
     if change.max() > 0.1 * setup.paddle_depth:
         where = float(x[np.argmax(change > 0.1 * setup.paddle_depth)])
