@@ -266,6 +266,24 @@ def test_a_velocity_gauge_reads_at_its_height_as_in_sph(tmp_path):
     assert w_high == pytest.approx(w_expected, rel=0.1)
 
 
+def test_a_steep_regular_wave_keeps_its_first_harmonic_along_the_channel():
+    # Issue 31: with first-order upwind face depths and momentum advection (Stelling &
+    # Duinmeijer 2003) the numerical diffusion |u| dx / 2 grows with the wave: regular H 0.15 m,
+    # T 2 s on d 0.66 m (2 layers, dx 0.025 m, cfl 0.5) lost 1.6 % of its first harmonic over
+    # 18 m, H 0.01 m 0.1 %. Limited second order: +0.45 % (the forward-backward step's own
+    # error, -0.02 % at cfl 0.2).
+    height, period, depth = 0.15, 2.0, 0.66
+    flume = NonHydrostaticFlume(np.full(1400, depth), 0.025, 2,
+                                stokes_kinematics(height, period, depth, ramp_time=4.0, order=2),
+                                sponge_width=13.57)
+    xs = np.arange(2.0, 20.5, 1.5)
+    late = flume.run(60.0, xs, 0.05).sel(time=slice(30.0, 59.99))  # 15 periods, whole
+    amplitude, _ = harmonic_fit(late["time"].values, late["eta"].values, [1 / period])
+    slope, mean = np.polyfit(xs - xs.mean(), amplitude[0], 1)
+    assert abs(slope * 18.0 / mean) < 0.006, slope * 18.0 / mean
+    assert mean == pytest.approx(height / 2, rel=0.01)
+
+
 def test_the_generating_boundary_returns_the_waves_mass_flux(tmp_path):
     # Issue 31: the boundary imposed the waves' velocity without the return current, so the
     # flume (closed beyond its sponge) filled: regular H 0.15 m, T 2 s on d 0.66 m (the

@@ -9,6 +9,17 @@
 
 namespace hf {
 
+// The value at a face seen from its upwind side: the upwind cell's (or face's) value `up`
+// extrapolated by van Leer's limited slope, the harmonic mean of the differences behind and
+// ahead (van Leer 1974; Sweby 1984: TVD, so no new extremum at a bore, and the face value
+// stays between its two neighbours). The first-order upwind value alone (Stelling & Duinmeijer
+// 2003) diffuses by |u| dx / 2, which grows with the wave: regular H 0.15 m, T 2 s on d 0.66 m
+// lost 1.6 % of its first harmonic over 18 m (dx 0.025 m), H 0.01 m 0.1 %.
+static inline double limited_upwind(double up, double behind, double ahead) {
+    const double back = up - behind, forward = ahead - up;
+    return back * forward > 0.0 ? up + back * forward / (back + forward) : up;
+}
+
 WaveModel::WaveModel(const WaveModelParams& p, std::vector<double> d) : depth(std::move(d)), p_(p) {
     if ((int)depth.size() != p.nx) throw std::invalid_argument("depth must have nx values");
     if (p.layers < 1) throw std::invalid_argument("layers must be at least 1");
@@ -43,6 +54,8 @@ void WaveModel::step(double dt, const std::vector<double>& u_west,
 
     // Face depths: the upwind water level over the higher bed (Stelling & Duinmeijer 2003),
     // so that the continuity equation keeps every depth positive; shallow faces are closed.
+    // Where the cells either side and the ones behind them are wet the level is the limited
+    // second-order upwind one; next to dry land, first order.
     const double hmin = p_.min_depth;
     for (int i = 0; i < n; ++i) {
         h_[i] = std::max(zeta[i] + depth[i], 0.0);
@@ -56,8 +69,13 @@ void WaveModel::step(double dt, const std::vector<double>& u_west,
         const int a = std::max(j - 1, 0), b = std::min(j, n - 1);
         double ubar = 0.0;
         for (int k = 0; k < K; ++k) ubar += u[(size_t)j * K + k];
-        const double level = ubar > 0.0 ? zeta[a] : (ubar < 0.0 ? zeta[b]
-                                                                : std::max(zeta[a], zeta[b]));
+        const bool wet_stencil = j > 1 && j < n - 1 && wet_[j - 2] && wet_[a] && wet_[b] &&
+                                 wet_[j + 1];
+        double level = std::max(zeta[a], zeta[b]);
+        if (ubar > 0.0)
+            level = wet_stencil ? limited_upwind(zeta[a], zeta[j - 2], zeta[b]) : zeta[a];
+        else if (ubar < 0.0)
+            level = wet_stencil ? limited_upwind(zeta[b], zeta[j + 1], zeta[a]) : zeta[b];
         hface_[j] = std::max(level + std::min(depth[a], depth[b]), 0.0);
         open_[j] = hface_[j] > hmin;
         nh_face_[j] = open_[j] && wet_[a] && wet_[b] && j > 0 && j < n;
@@ -254,7 +272,8 @@ void WaveModel::predictor(double dt) {
 // Momentum-conservative advection at face j, layer k (Stelling & Duinmeijer 2003):
 //   u du/dx = [qc_R u_R - qc_L u_L - u_j (qc_R - qc_L)] / (dx hbar_j),
 // qc the layer discharge h_k u at the cell centres either side (mean of their two faces), u_L,
-// u_R the face velocity upwind of each centre, hbar_j the mean layer thickness of the two cells.
+// u_R the velocity at each centre from its upwind face, limited second order (limited_upwind:
+// first order it took 0.6 of the 1.6 % above), hbar_j the mean layer thickness of the two cells.
 // Across a bore it conserves momentum (the hydraulic-jump speed), where the advective form
 // conserves energy and so slows the bore down.
 double WaveModel::conservative_advection(int j, int k) const {
@@ -262,7 +281,10 @@ double WaveModel::conservative_advection(int j, int k) const {
     auto vel = [&](int face) { return u[(size_t)std::clamp(face, 0, n) * K + k]; };
     auto disch = [&](int face) { return hface_[std::clamp(face, 0, n)] / K * vel(face); };
     const double qc_l = 0.5 * (disch(j - 1) + disch(j)), qc_r = 0.5 * (disch(j) + disch(j + 1));
-    const double u_l = qc_l > 0.0 ? vel(j - 1) : vel(j), u_r = qc_r > 0.0 ? vel(j) : vel(j + 1);
+    const double u_l = qc_l > 0.0 ? limited_upwind(vel(j - 1), vel(j - 2), vel(j))
+                                  : limited_upwind(vel(j), vel(j + 1), vel(j - 1));
+    const double u_r = qc_r > 0.0 ? limited_upwind(vel(j), vel(j - 1), vel(j + 1))
+                                  : limited_upwind(vel(j + 1), vel(j + 2), vel(j));
     const double hbar = std::max(0.5 * (h_[j - 1] + h_[j]) / K, p_.min_depth);
     return (qc_r * u_r - qc_l * u_l - vel(j) * (qc_r - qc_l)) / (p_.dx * hbar);
 }

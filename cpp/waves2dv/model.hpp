@@ -13,8 +13,8 @@
 // with the surface gradient at t^n, momentum-conservative horizontal and central vertical
 // advection of u, pressure correction,
 // then the water level from the new velocities with upwinded face depths (Stelling &
-// Duinmeijer 2003): forward-backward in time, and the surface moves exactly with the layer
-// continuity's vertical velocity;
+// Duinmeijer 2003; second order, limited, where the stencil is wet): forward-backward in time,
+// and the surface moves exactly with the layer continuity's vertical velocity;
 // pressure correction: q^{n+1} solves the K layer-continuity equations of every column with
 //   u^{n+1} = u* - dt P_k(q),
 //   (w_{k+1} + w_k)^{n+1} = (w_{k+1} + w_k)^n - 2 dt (q_{k+1} - q_k) / h_k   (Keller box),
@@ -33,7 +33,8 @@
 // the faces between it and its neighbours keep their pressure gradient, so the non-breaking
 // side can still correct the flow it hands over (without that the vertical velocity behind a
 // bore front grows without bound).
-// Advection: momentum-conservative (Stelling & Duinmeijer 2003, first-order upwind) everywhere,
+// Advection: momentum-conservative (Stelling & Duinmeijer 2003, upwind, second order limited
+// by van Leer) everywhere,
 // so a bore moves with the jump speed of its momentum balance; vertical advection through the
 // layer interfaces with omega from the layer continuity, central (first-order upwind there was
 // measured too diffusive).
