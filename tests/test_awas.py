@@ -246,17 +246,11 @@ D_SMALL, INTERVAL, BAND = 0.3, 0.024, 2.5
 
 
 def long_wave_as_taps(depth, distance, interval, delay=True):
-    """Eq. 13 (U_R = -sqrt(g/d) eta_r, taken distance / sqrt(g d) earlier) as surface taps
-    of the same sampled, held form, for the linear loop of `closed_loop`."""
-    from hybridflume.sph.awas_filter import AbsorberFilter
+    """Eq. 13 with its delay distance / sqrt(g d) (or none) in the loop's linear theory."""
+    from hybridflume.sph.awas_filter import long_wave_filter
 
-    taps = np.zeros(400)
-    lag = (distance / np.sqrt(G * depth) if delay else 0.0) / interval - 0.5
-    n = max(int(np.floor(lag)), 0)
-    frac = min(max(lag - n, 0.0), 1.0)
-    taps[n], taps[n + 1] = -(1 - frac) * np.sqrt(G / depth), -frac * np.sqrt(G / depth)
-    return AbsorberFilter(depth, distance, interval, BAND, G, taps, np.zeros(400),
-                          np.zeros(400))
+    lag = distance / np.sqrt(G * depth) if delay else 0.0
+    return long_wave_filter(depth, distance, interval, BAND, G, lag)
 
 
 def test_the_dispersive_law_absorbs_the_sea_where_the_long_wave_law_resonates():
@@ -278,6 +272,34 @@ def test_the_dispersive_law_absorbs_the_sea_where_the_long_wave_law_resonates():
     assert np.abs(reflection).max() < 1.15 and margin.min() > 0.9
     assert np.abs(generation[f <= BAND]).max() < 0.01  # its own near field is not a wave
     assert absorber.absorbing_band(0.1) > BAND
+
+
+@pytest.mark.parametrize("law", ["long_wave_delayed", "dispersive"])
+def test_check_says_what_the_loop_does_in_linear_theory(tmp_path, law):
+    # The small dike's irregular sea (Tp 1.2 s) at dp 0.03 m: the delayed long-wave law on its
+    # gauge 4 h out comes 0.20 from resonance at 1.57 Hz (the run: 74 % of the gauge's
+    # variance in 1.2-2.5 Hz, validation/awas/README.md), which check must say; the
+    # dispersive law's rows give its band instead.
+    import tomli_w
+    from typer.testing import CliRunner
+
+    from hybridflume.cli import app
+
+    from conftest import small_dike_case
+
+    data = small_dike_case(tmax=1.0)
+    data["numerics"]["dp"] = 0.03
+    data["wavemaker"] = {"type": "irregular", "x": 0.0, "hm0": 0.08, "tp": 1.2,
+                         "awas": {"filter": law}}
+    path = tmp_path / "c.toml"
+    path.write_text(tomli_w.dumps(data))
+    result = CliRunner().invoke(app, ["check", str(path)])
+    assert result.exit_code == 0, result.output
+    text = " ".join(result.output.replace("\u2502", " ").split())  # the table's column bars
+    if law == "dispersive":
+        assert "|R| < 2 % up to" in text and "resonance" not in text
+    else:
+        assert "0.20 from resonance at 1.57 Hz" in text and "filter = 'dispersive'" in text
 
 
 def test_the_long_wave_law_absorbs_long_waves_in_the_loop_formula():

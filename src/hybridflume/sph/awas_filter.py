@@ -48,6 +48,7 @@ MEMORY = 4.8        # s of measurements the filters use at least, and ...
 TRAVEL = 3.0        # ... this many times the band's travel time from the gauge to the face
 MAX_TAPS = 1000
 GRID = 2000         # fitting frequencies from 0 to the Nyquist frequency
+RESONANCE_MARGIN = 0.5  # |D| below it: errors amplified more than twice, `check` warns
 
 
 @dataclass(frozen=True)
@@ -88,6 +89,34 @@ class AbsorberFilter:
         if len(above) == 0:
             return float(f[-1])
         return float(f[above[0] - 1]) if above[0] > 0 else 0.0
+
+
+def long_wave_filter(depth: float, distance: float, interval: float, band: float, g: float,
+                     delay: float) -> AbsorberFilter:
+    """The seed's eq. 13, U_R = -sqrt(g/d) eta_r taken `delay` [s] earlier, as surface taps of
+    the same sampled and held form, for the linear theory of its loop (`closed_loop`)."""
+    lag = max(delay / interval - 0.5, 0.0)  # the hold's half sample is in _response
+    n = int(np.floor(lag))
+    taps = np.zeros(n + 2)
+    taps[n], taps[n + 1] = -(1.0 - (lag - n)) * np.sqrt(g / depth), -(lag - n) * np.sqrt(g / depth)
+    return AbsorberFilter(depth, distance, interval, band, g, taps, np.zeros(n + 2),
+                          np.zeros(n + 2))
+
+
+def loop_summary(absorber: AbsorberFilter) -> str:
+    """What linear theory says of a law's loop up to the sampling's Nyquist frequency: its
+    largest reflection in the band and where the loop comes nearest to resonance."""
+    f = np.linspace(0.005, 0.5 / absorber.interval, 2000)
+    reflection, _, margin = absorber.closed_loop(f)
+    in_band = f <= absorber.band
+    worst, near = int(np.argmax(np.abs(np.where(in_band, reflection, 0.0)))), int(np.argmin(margin))
+    text = (f"linear theory: |R| up to {abs(reflection[worst]):.2f} (at {f[worst]:.2f} Hz) "
+            f"within {absorber.band:.2f} Hz, the loop {margin[near]:.2f} from resonance at "
+            f"{f[near]:.2f} Hz")
+    if margin[near] < RESONANCE_MARGIN:
+        text += (f" (it gives back {abs(reflection[near]):.1f} times what comes in there: "
+                 "filter = 'dispersive' does not)")
+    return text
 
 
 def design_absorber(depth: float, distance: float, interval: float, band: float,

@@ -205,13 +205,18 @@ def wave_summary(case: Case, setup: Setup, excursion: tuple[float, float]
                  if a.drift_correction else "no drift correction")
         if a.filter == "dispersive":
             absorber = law.absorber
-            how = (f"surface and flux {distance:.3g} m from the face at rest, every "
+            how = (f"surface and flux {distance:.3g} m from the face's mean position, every "
                    f"{interval:.3g} s; linear theory: |R| < 2 % up to "
                    f"{absorber.absorbing_band(0.02):.2f} Hz, < 10 % up to "
                    f"{absorber.absorbing_band(0.1):.2f} Hz")
         else:
+            from .awas_filter import long_wave_filter, loop_summary
+
+            band = a.band if a.band is not None else 3.0 / period
+            loop = long_wave_filter(setup.paddle_depth, distance, interval, band, setup.g,
+                                    law.delay)
             how = (f"eta_SPH {distance:.3g} m in front of the moving face every {interval:.3g} "
                    f"s, U_R = eta_R sqrt(g/d)" + (f" {law.delay:.3g} s later" if law.delay
-                                                  else ""))
+                                                  else "") + f"; {loop_summary(loop)}")
         rows.append(("active absorption", f"AWAS ({a.filter}): {how}; {drift}"))
     return rows, found
