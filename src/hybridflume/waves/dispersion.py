@@ -44,5 +44,5 @@ def free_wave_flux(frequency, amplitude, depth: float, g: float = G) -> float:
     (Dean & Dalrymple 1991 eq. 7.88 with E = rho g a^2 / 2): what a return current carries
     back in a closed flume."""
     frequency, amplitude = np.atleast_1d(frequency), np.atleast_1d(amplitude)
-    celerity = np.array([wavelength(1.0 / f, depth, g) * f for f in frequency])
+    celerity = wavelength(1.0 / frequency, depth, g) * frequency
     return float(np.sum(g * amplitude**2 / (2.0 * celerity)))

@@ -30,13 +30,13 @@ def incident_from_case(settings: IncidentWaves, setup: Setup, depth: float,
     if settings.type == "regular":
         waves = stokes_kinematics(settings.height, settings.period, depth, settings.order,
                                   x0=setup.x_min, ramp_time=settings.ramp, g=setup.g)
-        freq, amp = np.array([1.0 / settings.period]), np.array([0.5 * settings.height])
+        freq, amp = 1.0 / settings.period, 0.5 * settings.height
     else:
         comps = sea_components(settings)
         waves = irregular_kinematics(comps, depth, settings.order, x0=setup.x_min,
                                      ramp_time=settings.ramp, g=setup.g,
                                      min_difference_frequency=1.0 / duration)
-        freq, amp = np.asarray(comps.frequency), np.asarray(comps.amplitude)
+        freq, amp = comps.frequency, comps.amplitude
     return waves + return_current(free_wave_flux(freq, amp, depth, setup.g), depth,
                                   setup.x_min, settings.ramp)
 
