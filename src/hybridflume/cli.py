@@ -129,9 +129,10 @@ def _wavemaker_rows(case, setup, case_path: Path) -> list[tuple[str, str]]:
 
     with printed_warnings():
         try:
-            excursion = paddle_excursion(case, make_paddle(case, setup))
+            paddle = make_paddle(case, setup)
+            excursion = paddle_excursion(case, paddle)
             check_piston_room(case, setup, excursion)
-            rows, _ = wave_summary(case, setup, excursion)
+            rows, _ = wave_summary(case, setup, paddle, excursion)
         except ValueError as err:
             _invalid(case_path, err)
             raise typer.Exit(2) from None

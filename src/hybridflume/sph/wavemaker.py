@@ -177,9 +177,10 @@ def check_piston_room(case: Case, setup: Setup, excursion: tuple[float, float]) 
             f"{case.wavemaker.x + case.domain.x_min - back + case.numerics.dp:.3f}")
 
 
-def wave_summary(case: Case, setup: Setup, excursion: tuple[float, float]
+def wave_summary(case: Case, setup: Setup, paddle, excursion: tuple[float, float]
                  ) -> tuple[list[tuple[str, str]], list[str]]:
-    """Rows for `check` (the wave, the stroke range) and the theory's warnings."""
+    """Rows for `check` (the wave, the stroke range of `paddle`, its absorption) and the
+    theory's warnings."""
     w, depth = case.wavemaker, setup.paddle_depth
     rows, found = [("wavemaker", f"{w.type} at x = {w.x:g} m, depth {depth:.4g} m")], []
     height, period = (w.height, w.period) if w.type == "regular" else (w.hm0, w.tp)
@@ -197,9 +198,8 @@ def wave_summary(case: Case, setup: Setup, excursion: tuple[float, float]
                  f"x = {w.x:g} m"))
     a = w.absorption
     if a is not None:
-        law, distance, interval = absorption_law(case, setup, make_paddle(case, setup),
-                                                 excursion)
-        period = generation_period(case, setup)
+        law, distance, interval = absorption_law(case, setup, paddle, excursion)
+        period = generation_period(case, setup, paddle=paddle)
         drift = (f"drift correction from {100 * a.drift_limit:.0f} % of the stroke, time "
                  f"scale {a.drift_time if a.drift_time is not None else 5 * period:g} s"
                  if a.drift_correction else "no drift correction")
