@@ -26,7 +26,7 @@ velocity, and U_R comes from one of three laws (`filter`):
   own wave, and in dispersive water their gain sqrt(g/d) is up to 1.2 times Biesel's and their
   phase off by k x - w x / sqrt(g d): with the gauge 0.2 m out on 0.3 m the delayed loop comes
   within 0.20 of resonance at 1.57 Hz (`sph.awas_filter`), which an irregular sea of Tp 1.2 s
-  grew into: 77 % of the gauge's variance in 1.2-2.5 Hz, twice the target's height.
+  grew into: 74 % of the gauge's variance in 1.2-2.5 Hz, twice the target's height.
 The sign of U_R: a wave running towards the paddle with surface eta_SPH - eta_I carries the
 water at -(eta_SPH - eta_I) sqrt(g/d), and a piston moving with it lets it through; that is
 Schaffer & Klopman's (2000) long-wave absorber U = sqrt(g/d) (2 eta_I - eta), and DualSPHysics
