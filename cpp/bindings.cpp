@@ -245,7 +245,7 @@ NB_MODULE(_core, m) {
              nb::call_guard<nb::gil_scoped_release>())
         .def("set_sponge", &hf::WaveModel::set_sponge, "s_cell"_a, "s_face"_a)
         .def("set_incident", &hf::WaveModel::set_incident, "omega"_a, "phase"_a, "eta_amp"_a,
-             "u_amp"_a, "ramp_time"_a, "c"_a)
+             "u_amp"_a, "u_interface_amp"_a, "ramp_time"_a, "c"_a)
         .def("advance_to", &hf::WaveModel::advance_to, "t_end"_a, "cfl"_a, "dt_max"_a,
              nb::call_guard<nb::gil_scoped_release>())
         .def_ro("last_dt", &hf::WaveModel::last_dt)

@@ -5,7 +5,7 @@ Set-up as in the shared validation README (data in validation/data/beji_battjes)
 17 m; regular waves T = 2.02 s (Stokes 2nd order at the boundary, height matched to WG4),
 2 layers, dx = 0.02 m, sponge behind 30 m. Model and measurements are aligned once in time at
 WG4; each gauge's correlation must reach that of SWASH 7.01 with the same layers and
-resolution.
+resolution, and come within 0.02 of this model's own (MEASURED).
 """
 
 from pathlib import Path
@@ -21,6 +21,12 @@ from conftest import best_time_shift
 DATA = Path(__file__).resolve().parents[1] / "validation" / "data" / "beji_battjes"
 GAUGES = {4: 10.5, 5: 12.5, 6: 13.5, 7: 14.5, 8: 15.7, 9: 17.3, 10: 19.0, 11: 21.0}
 SWASH_701 = {4: 0.996, 5: 0.957, 6: 0.843, 7: 0.621, 8: 0.874, 9: 0.813, 10: 0.862, 11: 0.829}
+# This model with the advection of w (issue 31); without it 0.997 0.965 0.876 0.694 0.931 0.892
+# 0.926 0.893, the harmonics freed behind the bar out of phase. Standard deviations against the
+# record's: -0.6 +5.4 +9.6 +15.3 +18.9 +17.9 +23.1 +20.5 % (without: -0.2 +7.9 +13.7 +15.5
+# +16.3 +15.1 +20.5 +18.0 %); 3 layers +5.3 .. +23.7 %, dx = 0.01 m +5.3 .. +21.2 % (correlations
+# 0.980 0.954 0.852 0.995 0.987 0.992 0.990 at WG5-11): converged, the model's, not the grid's.
+MEASURED = {4: 0.997, 5: 0.978, 6: 0.949, 7: 0.842, 8: 0.993, 9: 0.983, 10: 0.990, 11: 0.982}
 
 
 def test_beji_battjes_bar_correlations_reach_swash():
@@ -45,3 +51,4 @@ def test_beji_battjes_bar_correlations_reach_swash():
         tm, em = measured[n][:, 0] + 5.0 + shift, measured[n][:, 1]
         corr = np.corrcoef(model(i, tm), em)[0, 1]
         assert corr >= SWASH_701[n], f"WG{n}: correlation {corr:.3f} < SWASH {SWASH_701[n]}"
+        assert corr >= MEASURED[n] - 0.02, f"WG{n}: correlation {corr:.3f}, was {MEASURED[n]}"

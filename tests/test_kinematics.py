@@ -47,7 +47,7 @@ def test_exact_layer_means_equal_the_quadrature_of_the_profile(layers):
     np.testing.assert_allclose(kin.layer_velocity(x, t, layers),
                                layer_average(kin, x, t, layers, D), atol=1e-12)
     # The boundary signal is the same layer means at x0.
-    omega, phase, eta_amp, u_amp = kin.harmonics(layers)
+    omega, phase, eta_amp, u_amp, _ = kin.harmonics(layers)
     tt = np.linspace(0, 4, 9)
     np.testing.assert_allclose(np.cos(np.outer(tt, omega) + phase) @ u_amp,
                                kin.layer_velocity(0.0, tt, layers), atol=1e-13)

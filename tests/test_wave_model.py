@@ -266,22 +266,65 @@ def test_a_velocity_gauge_reads_at_its_height_as_in_sph(tmp_path):
     assert w_high == pytest.approx(w_expected, rel=0.1)
 
 
-def test_a_steep_regular_wave_keeps_its_first_harmonic_along_the_channel():
-    # Issue 31: with first-order upwind face depths and momentum advection (Stelling &
-    # Duinmeijer 2003) the numerical diffusion |u| dx / 2 grows with the wave: regular H 0.15 m,
-    # T 2 s on d 0.66 m (2 layers, dx 0.025 m, cfl 0.5) lost 1.6 % of its first harmonic over
-    # 18 m, H 0.01 m 0.1 %. Limited second order: +0.45 % (the forward-backward step's own
-    # error, -0.02 % at cfl 0.2).
+def test_a_steep_regular_wave_keeps_its_first_harmonic_and_stokes_bound_second_harmonic():
+    # Issue 31, regular H 0.15 m, T 2 s on d 0.66 m (2 layers, dx 0.025 m, cfl 0.5), 2-20 m:
+    # - first harmonic: first-order upwind face depths and momentum advection (Stelling &
+    #   Duinmeijer 2003) diffused by |u| dx / 2, which grows with the wave: -1.6 % over 18 m
+    #   (H 0.01 m 0.1 %). Limited second order: +0.45 %, and +0.76 % with the advection of w,
+    #   whose explicit step adds 0.3 % (+0.31 % in all at dx 0.0125 m: it converges).
+    # - second harmonic = bound + free: eta2 / (eta1^2 / |eta1|) = B + F exp(-i dk x), dk the
+    #   beat of the free harmonic against the bound one. Without the advection of w the bound
+    #   part was 0.87 of Stokes' (the vertical acceleration's own nonlinearity missing); with
+    #   it 0.99, but with still-water layer means at the boundary a free harmonic of 0.15 of
+    #   Stokes' bound beside it (0.05 with the moving sigma layers' velocity).
     height, period, depth = 0.15, 2.0, 0.66
     flume = NonHydrostaticFlume(np.full(1400, depth), 0.025, 2,
                                 stokes_kinematics(height, period, depth, ramp_time=4.0, order=2),
                                 sponge_width=13.57)
-    xs = np.arange(2.0, 20.5, 1.5)
+    xs = np.arange(2.0, 20.01, 0.25)
     late = flume.run(60.0, xs, 0.05).sel(time=slice(30.0, 59.99))  # 15 periods, whole
-    amplitude, _ = harmonic_fit(late["time"].values, late["eta"].values, [1 / period])
-    slope, mean = np.polyfit(xs - xs.mean(), amplitude[0], 1)
-    assert abs(slope * 18.0 / mean) < 0.006, slope * 18.0 / mean
-    assert mean == pytest.approx(height / 2, rel=0.01)
+    t, eta = late["time"].values, late["eta"].values
+    omega = 2 * np.pi / period
+    first = 2 * np.mean(eta * np.exp(-1j * omega * t)[:, None], axis=0)
+    second = 2 * np.mean(eta * np.exp(-2j * omega * t)[:, None], axis=0)
+    slope, mean = np.polyfit(xs - xs.mean(), np.abs(first), 1)
+    assert abs(slope * 18.0 / mean) < 0.01, slope * 18.0 / mean
+    assert mean == pytest.approx(height / 2, rel=0.02)
+
+    k = wavenumber(omega, depth)
+    coth = 1 / np.tanh(k * depth)
+    stokes = k * (height / 2) / 4 * coth * (3 * coth**2 - 1)  # a2 / a1 (Dean & Dalrymple 1991)
+    ratio = second / (first**2 / np.abs(first))
+
+    def fit(beat_length):
+        basis = np.c_[np.ones_like(xs), np.exp(-2j * np.pi / beat_length * xs)]
+        coef = np.linalg.lstsq(basis, ratio, rcond=None)[0]
+        return np.abs(ratio - basis @ coef).std(), np.abs(coef)
+
+    _, (bound, free) = min((fit(b) for b in np.arange(4.0, 7.0, 0.05)), key=lambda r: r[0])
+    assert bound / stokes == pytest.approx(1.0, abs=0.03), bound / stokes
+    assert free / stokes < 0.08, free / stokes
+
+
+def test_a_steep_standing_wave_in_a_closed_basin_keeps_its_amplitude():
+    # Issue 31: the vertical momentum equation without advection (dw/dt = -dq/dz) took the
+    # standing wave's energy out of its mode: a = 0.07 m, one wavelength (4.524 m, kd 0.92) in a
+    # closed basin on 0.66 m, 2 layers, dx 0.025 m, lost 38 % in 60 s (a = 0.01 m: 1.4 %). With
+    # u dw/dx + omega dw/dz: -1.9 % (dx 0.05 / 0.0125 m: -2.2 / -1.5 %).
+    depth, length, amplitude = 0.66, 4.524, 0.07
+    flume = NonHydrostaticFlume(np.full(181, depth), length / 181, 2, None, sponge_width=0.0)
+    mode = np.cos(2 * np.pi / length * flume.x)
+    flume.model.zeta = amplitude * mode
+
+    def envelope(t0):
+        values = []
+        for t in np.arange(t0, t0 + 4.0, 0.05):
+            flume.advance_to(t)
+            values.append(abs(2 * np.mean(np.asarray(flume.model.zeta) * mode)))
+        return max(values)
+
+    start = envelope(0.0)
+    assert envelope(56.0) / start == pytest.approx(1.0, abs=0.04)
 
 
 def test_the_generating_boundary_returns_the_waves_mass_flux(tmp_path):

@@ -141,15 +141,18 @@ void WaveModel::set_sponge(std::vector<double> s_cell, std::vector<double> s_fac
 
 void WaveModel::set_incident(std::vector<double> omega, std::vector<double> phase,
                              std::vector<double> eta_amp, std::vector<double> u_amp,
-                             double ramp_time, double c) {
+                             std::vector<double> u_interface_amp, double ramp_time, double c) {
     const size_t m = omega.size();
-    if (phase.size() != m || eta_amp.size() != m || u_amp.size() != m * p_.layers)
+    if (phase.size() != m || eta_amp.size() != m || u_amp.size() != m * p_.layers ||
+        u_interface_amp.size() != m * (p_.layers + 1))
         throw std::invalid_argument("incident harmonics: omega, phase and eta amplitudes need "
-                                    "one value each, u amplitudes one per layer each");
+                                    "one value each, u amplitudes one per layer each and one "
+                                    "per interface each");
     inc_omega_ = std::move(omega);
     inc_phase_ = std::move(phase);
     inc_eta_ = std::move(eta_amp);
     inc_u_ = std::move(u_amp);
+    inc_ui_ = std::move(u_interface_amp);
     inc_ramp_ = ramp_time;
     inc_c_ = c;
 }
@@ -157,6 +160,7 @@ void WaveModel::set_incident(std::vector<double> omega, std::vector<double> phas
 long WaveModel::advance_to(double t_end, double cfl, double dt_max) {
     const int K = p_.layers, n = p_.nx;
     u_west_.assign(K, 0.0);
+    ui_west_.assign(K + 1, 0.0);
     u_east_.assign(K, 0.0);
     long steps = 0;
     while (time < t_end - 1e-12) {
@@ -183,13 +187,20 @@ long WaveModel::advance_to(double t_end, double cfl, double dt_max) {
                              : 1.0;
         double eta_i = 0.0;
         std::fill(u_west_.begin(), u_west_.end(), 0.0);
+        std::fill(ui_west_.begin(), ui_west_.end(), 0.0);
         for (size_t m = 0; m < inc_omega_.size(); ++m) {
             const double cs = std::cos(inc_omega_[m] * t + inc_phase_[m]);
             eta_i += inc_eta_[m] * cs;
             for (int k = 0; k < K; ++k) u_west_[k] += inc_u_[m * K + k] * cs;
+            for (int i = 0; i <= K; ++i) ui_west_[i] += inc_ui_[m * (K + 1) + i] * cs;
         }
-        for (int k = 0; k < K; ++k)
-            u_west_[k] = inc_omega_.empty() ? 0.0 : r * u_west_[k] + inc_c_ * (r * eta_i - zeta[0]);
+        eta_i *= r;
+        for (int k = 0; k < K; ++k) {
+            const double mean = r * u_west_[k];
+            const double sigma = mean + eta_i / depth[0] *
+                                 ((k + 1) * r * ui_west_[k + 1] - k * r * ui_west_[k] - mean);
+            u_west_[k] = inc_omega_.empty() ? 0.0 : sigma + inc_c_ * (eta_i - zeta[0]);
+        }
         step(dt, u_west_, u_east_);
         last_dt = dt;
         ++steps;
@@ -417,6 +428,7 @@ void WaveModel::solve_pressure(double dt) {
     const int K = p_.layers, n = p_.nx;
     const size_t nr = (size_t)n * K;
     w_old_ = w;
+    advect_vertical_velocity(dt);
     r0_.resize(nr);
     ubuf_.resize(u.size());
     wbuf_.resize(w.size());
@@ -433,6 +445,50 @@ void WaveModel::solve_pressure(double dt) {
         q[(size_t)i * (K + 1) + K] = 0.0;
     }
     corrected_velocities(&q, dt, u, w);
+}
+
+// Advection of the vertical velocity, explicit, into the Keller box's old level w_old_:
+//   Dw/Dt = dw/dt|_sigma + u dw/dx|_sigma + omega dw/dz  (sigma coordinates, omega relative to
+// the moving interface as in the layer continuity; the vertical momentum equation of
+// Zijlema, Stelling & Smit 2011), at every interface of the columns whose neighbours are
+// non-hydrostatic too. u is the mean of the four faces and layers around the interface (the
+// slope terms' own), the horizontal derivative the difference of the limited upwind face
+// values (as u's advection), the vertical one central (omega = 0 at the bed and the surface).
+// Without it (issue 31): a standing wave a = 0.07 m in a closed basin on 0.66 m lost 38 % of its
+// amplitude in 60 s (now 1.9 %), a progressive H 0.15 m, T 2 s wave's bound second harmonic
+// was 0.87 of Stokes' (now 0.99), and the Beji & Battjes correlations behind the bar were
+// 0.69-0.93 (now 0.84-0.99).
+void WaveModel::advect_vertical_velocity(double dt) {
+    const int K = p_.layers, n = p_.nx;
+    const size_t S = (size_t)K + 1;
+    const double dx = p_.dx;
+    for (int i = 0; i < n; ++i) {
+        const int il = std::max(i - 1, 0), ir = std::min(i + 1, n - 1);
+        if (hydro_[i] || hydro_[il] || hydro_[ir]) continue;
+        const double* uw = &u[(size_t)i * K];
+        const double* ue = &u[(size_t)(i + 1) * K];
+        const double dz = h_[i] / K;
+        for (size_t m = 0; m < S; ++m) {
+            // Beyond the generating boundary the incident wave goes on: w extrapolated linearly
+            // (holding it constant there gave the steep wave a free second harmonic of 0.07 of
+            // the bound one rather than 0.05); at the east end (sponge, wall) constant.
+            auto wv = [&](int c) {
+                return c < 0 && n > 1 ? w[m] + c * (w[S + m] - w[m])
+                             : w[(size_t)std::min(c, n - 1) * S + m];
+            };
+            const int kb = std::max((int)m - 1, 0), kt = std::min((int)m, K - 1);
+            const double uc = 0.25 * (uw[kb] + uw[kt] + ue[kb] + ue[kt]);
+            const double w_east = uc > 0.0 ? limited_upwind(wv(i), wv(i - 1), wv(i + 1))
+                                            : limited_upwind(wv(i + 1), wv(i + 2), wv(i));
+            const double w_west = uc > 0.0 ? limited_upwind(wv(i - 1), wv(i - 2), wv(i))
+                                            : limited_upwind(wv(i), wv(i + 1), wv(i - 1));
+            double adv = uc * (w_east - w_west) / dx;
+            if (m > 0 && m < S - 1)
+                adv += omega_[(size_t)i * S + m] * (w[(size_t)i * S + m + 1] -
+                                                    w[(size_t)i * S + m - 1]) / (2.0 * dz);
+            w_old_[(size_t)i * S + m] -= dt * adv;
+        }
+    }
 }
 
 }  // namespace hf

@@ -5,13 +5,14 @@
 //   global continuity   d zeta/dt + d/dx sum_k (h_k u_k) = 0
 //   layer momentum      d u_k/dt + u_k d u_k/dx + [omega du/dsigma]_k
 //                         = -g d zeta/dx - P_k(q) - friction (bed layer)
-//   vertical momentum   d w/dt = -d q/dz                       (Keller box over each layer)
+//   vertical momentum   d w/dt + u dw/dx + [omega dw/dz] = -d q/dz   (Keller box per layer)
 //   layer continuity    d(h_k u_k)/dx + omega_{k+1} - omega_k = 0,  omega_m = w_m - u_m dz_m/dx
 // with q the non-hydrostatic pressure (divided by rho) at the layer interfaces, q = 0 at the
 // surface, omega_0 = 0 at the bed (w_0 = -u d(d)/dx).
 // Discretisation: staggered grid (zeta, q, w at cell centres; u at faces); momentum predictor
 // with the surface gradient at t^n, momentum-conservative horizontal and central vertical
-// advection of u, pressure correction,
+// advection of u, explicit advection of w (limited upwind along the layers, central across),
+// pressure correction,
 // then the water level from the new velocities with upwinded face depths (Stelling &
 // Duinmeijer 2003; second order, limited, where the stencil is wet): forward-backward in time,
 // and the surface moves exactly with the layer continuity's vertical velocity;
@@ -75,15 +76,21 @@ public:
     void set_sponge(std::vector<double> s_cell, std::vector<double> s_face);
 
     // Incident waves at the west boundary as harmonics: eta_I = r(t) sum_n A_n cos(w_n t + p_n),
-    // u_I,k = r(t) sum_n U_nk cos(w_n t + p_n) (k bottom to top), r the start-up ramp
+    // u_I,k = r(t) sum_n U_nk cos(w_n t + p_n) (the mean over still-water layer k, bottom to
+    // top) and u_I,m alike at the still-water interfaces m = 0..K (Ui_nm), r the start-up ramp
     // (1 - cos(pi t / T_ramp)) / 2; c the weakly reflective coefficient sqrt(g / d).
     void set_incident(std::vector<double> omega, std::vector<double> phase,
-                      std::vector<double> eta_amp, std::vector<double> u_amp, double ramp_time,
-                      double c);
+                      std::vector<double> eta_amp, std::vector<double> u_amp,
+                      std::vector<double> u_interface_amp, double ramp_time, double c);
 
     // Steps up to t_end with the variable dt = cfl dx / max(sqrt(g h) + |u|) (at most dt_max),
     // the last one shortened to land on t_end: weakly reflective generation at the west,
-    // u_k(west) = u_I,k + c (eta_I - zeta_0), closed wall at the east. Returns the steps taken.
+    // u_k(west) = u_I,k^sigma + c (eta_I - zeta_0), closed wall at the east. Returns the steps
+    // taken. u_I,k^sigma is the incident velocity over the moving sigma layer, to second order
+    //   u_k^sigma = u_k + eta_I / d [(k + 1) u_I,k+1 - k u_I,k - u_k]   (interfaces k, k + 1),
+    // so that sum_k (h / K) u_k^sigma is the wave's flux up to its surface (d u + eta u(0)):
+    // with the still-water layer means alone the boundary put 0.84 of Stokes' bound second
+    // harmonic into the channel and a free one beside it (issue 31).
     long advance_to(double t_end, double cfl, double dt_max);
     double last_dt = 0.0;
 
@@ -103,6 +110,7 @@ private:
     void continuity_residual(const std::vector<double>* qv, const std::vector<double>& u_in,
                              const std::vector<double>& w_in, std::vector<double>& r) const;
     void solve_pressure(double dt);
+    void advect_vertical_velocity(double dt);
     void update_breaking(const std::vector<double>& zeta_old, double dt);
     double conservative_advection(int j, int k) const;
     void assemble(double dt);
@@ -114,7 +122,7 @@ private:
     std::vector<double> h_, hface_, ustar_, w_old_, slope_u_, omega_;
     std::vector<double> sponge_cell_, sponge_face_, u_west_, u_east_;
     int sponge_start_ = 0;
-    std::vector<double> inc_omega_, inc_phase_, inc_eta_, inc_u_;
+    std::vector<double> inc_omega_, inc_phase_, inc_eta_, inc_u_, inc_ui_, ui_west_;
     double inc_ramp_ = 0.0, inc_c_ = 0.0;
     std::vector<char> wet_, open_, nh_face_;  // wet cells, open faces, faces with q gradient
     std::vector<char> hydro_;                 // columns with q = 0: dry or breaking

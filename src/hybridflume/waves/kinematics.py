@@ -142,12 +142,21 @@ class HarmonicKinematics:
         amp = self.u_amp[:, None] * self.layer_profile(layers)
         return self._ramp(t)[..., None] * (np.cos(theta) @ amp)
 
+    def interface_profile(self, layers: int) -> np.ndarray:
+        """[mode, interface]: P at the K + 1 still-water layer interfaces, bed to surface:
+        cosh(K (z + d)), or 1 for uniform modes."""
+        s = np.outer(self.k, np.linspace(0.0, self.depth, layers + 1))
+        return np.where(self.uniform[:, None], 1.0, np.cosh(s))
+
     def harmonics(self, layers: int):
         """The boundary signal at x0 in the form the wave model's core sums:
-        (omega, phase, eta amplitude, layer velocity amplitude [mode, layer]) of
-        eta = r(t) sum A cos(W t + phi), u_k = r(t) sum U_k cos(W t + phi)."""
+        (omega, phase, eta amplitude, layer velocity amplitude [mode, layer], interface velocity
+        amplitude [mode, interface]) of eta = r(t) sum A cos(W t + phi), u_k = r(t) sum U_k
+        cos(W t + phi), and the point velocity at the still-water interfaces alike (the core
+        takes the layers from still water to the moving sigma layers with them)."""
         return (self.omega, self.phase, self.eta_amp,
-                self.u_amp[:, None] * self.layer_profile(layers))
+                self.u_amp[:, None] * self.layer_profile(layers),
+                self.u_amp[:, None] * self.interface_profile(layers))
 
     def __add__(self, other: HarmonicKinematics) -> HarmonicKinematics:
         if other.depth != self.depth or other.x0 != self.x0 or \

@@ -2,7 +2,9 @@
 
 - West: weakly reflective generation (SWASH's BTYPE WEAK): the boundary velocity of each layer is
   u_k = u_I,k + sqrt(g / d) (eta_I - eta_0), so waves leaving the domain pass out while the
-  incident wave enters (the linear Riemann invariant of the outgoing wave).
+  incident wave enters (the linear Riemann invariant of the outgoing wave); u_I,k is the
+  incident velocity over the moving sigma layer (the core takes it there from the still-water
+  layer means and the interface velocities, model.hpp).
 - East: a closed wall behind a sponge of width W, relaxation towards still water each step
   (Mayer et al. 1998), phi <- (1 - s) phi with s = 0.5 xi^3 + 0.5 xi^6, xi the fraction of the
   sponge crossed (as the wave-model issue specifies); or a bare closed wall without a sponge.
@@ -61,8 +63,9 @@ class NonHydrostaticFlume:
         # Upper bound of dt (still water); the core takes the CFL limit of the flow each step.
         self.dt_max = cfl * dx / np.sqrt(g * np.maximum(depth, 0).max())
         if incident is not None:
-            omega, phase, eta_amp, u_amp = incident.harmonics(layers)
-            self.model.set_incident(omega, phase, eta_amp, np.ascontiguousarray(u_amp).ravel(),
+            omega, phase, eta_amp, u_layer, u_interface = incident.harmonics(layers)
+            self.model.set_incident(omega, phase, eta_amp, np.ascontiguousarray(u_layer).ravel(),
+                                    np.ascontiguousarray(u_interface).ravel(),
                                     incident.ramp_time, float(np.sqrt(g / depth[0])))
         if sponge_width > 0:
             self.model.set_sponge(*self._sponge_weights(sponge_width))
