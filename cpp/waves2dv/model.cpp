@@ -463,8 +463,12 @@ void WaveModel::advect_vertical_velocity(double dt) {
     const size_t S = (size_t)K + 1;
     const double dx = p_.dx;
     for (int i = 0; i < n; ++i) {
-        const int il = std::max(i - 1, 0), ir = std::min(i + 1, n - 1);
-        if (hydro_[i] || hydro_[il] || hydro_[ir]) continue;
+        // The whole stencil non-hydrostatic: a breaking, dry or thin column's w (its Keller box
+        // without pressure) fed into its neighbours' advection blew the surf zone of a 1:50
+        // foreshore up (validation/foreshore).
+        bool stencil = true;
+        for (int c = std::max(i - 2, 0); c <= std::min(i + 2, n - 1); ++c) stencil &= !hydro_[c];
+        if (!stencil) continue;
         const double* uw = &u[(size_t)i * K];
         const double* ue = &u[(size_t)(i + 1) * K];
         const double dz = h_[i] / K;

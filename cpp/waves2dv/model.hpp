@@ -89,8 +89,9 @@ public:
     // taken. u_I,k^sigma is the incident velocity over the moving sigma layer, to second order
     //   u_k^sigma = u_k + eta_I / d [(k + 1) u_I,k+1 - k u_I,k - u_k]   (interfaces k, k + 1),
     // so that sum_k (h / K) u_k^sigma is the wave's flux up to its surface (d u + eta u(0)):
-    // with the still-water layer means alone the boundary put 0.84 of Stokes' bound second
-    // harmonic into the channel and a free one beside it (issue 31).
+    // with the still-water layer means alone a steep regular wave (H 0.15 m, T 2 s on 0.66 m)
+    // got a free second harmonic of 0.15 of Stokes' bound one beside it, with these 0.05
+    // (issue 31).
     long advance_to(double t_end, double cfl, double dt_max);
     double last_dt = 0.0;
 
