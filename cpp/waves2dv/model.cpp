@@ -450,10 +450,12 @@ void WaveModel::solve_pressure(double dt) {
 // Advection of the vertical velocity, explicit, into the Keller box's old level w_old_:
 //   Dw/Dt = dw/dt|_sigma + u dw/dx|_sigma + omega dw/dz  (sigma coordinates, omega relative to
 // the moving interface as in the layer continuity; the vertical momentum equation of
-// Zijlema, Stelling & Smit 2011), at every interface of the columns whose neighbours are
-// non-hydrostatic too. u is the mean of the four faces and layers around the interface (the
+// Zijlema, Stelling & Smit 2011), at every interface of the columns whose stencil is
+// non-hydrostatic. u is the mean of the four faces and layers around the interface (the
 // slope terms' own), the horizontal derivative the difference of the limited upwind face
-// values (as u's advection), the vertical one central (omega = 0 at the bed and the surface).
+// values (as u's advection), the vertical one central (omega = 0 at the bed and the surface;
+// first-order upwind there: the steep wave's first harmonic +1.2 % over 18 m against +0.8 %,
+// Beji & Battjes +29 % at WG11 against +21 %).
 // Without it (issue 31): a standing wave a = 0.07 m in a closed basin on 0.66 m lost 38 % of its
 // amplitude in 60 s (now 1.9 %), a progressive H 0.15 m, T 2 s wave's bound second harmonic
 // was 0.87 of Stokes' (now 0.99), and the Beji & Battjes correlations behind the bar were
@@ -462,34 +464,52 @@ void WaveModel::advect_vertical_velocity(double dt) {
     const int K = p_.layers, n = p_.nx;
     const size_t S = (size_t)K + 1;
     const double dx = p_.dx;
+    // w at every face and interface from the face's upwind side (its velocity there the mean
+    // of the layers around the interface); beyond the generating boundary the incident wave
+    // goes on, w extrapolated linearly (held constant there, the steep wave got a free second
+    // harmonic of 0.07 of the bound one rather than 0.05); at the east end constant.
+    auto wv = [&](int c, size_t m) {
+        return c < 0 && n > 1 ? w[m] + c * (w[S + m] - w[m])
+                              : w[(size_t)std::min(c, n - 1) * S + m];
+    };
+    w_face_.resize((size_t)(n + 1) * S);
+    for (int j = 0; j <= n; ++j) {
+        const double* uf = &u[(size_t)j * K];
+        const bool inner = j >= 2 && j + 1 < n;  // the stencil j - 2 .. j + 1 in the grid
+        const double* wb = inner ? &w[(size_t)(j - 2) * S] : nullptr;
+        for (size_t m = 0; m < S; ++m) {
+            const int kb = std::max((int)m - 1, 0), kt = std::min((int)m, K - 1);
+            double w2, w1, w0, w_1;  // w at columns j - 2, j - 1, j, j + 1
+            if (inner) {
+                w2 = wb[m], w1 = wb[S + m], w0 = wb[2 * S + m], w_1 = wb[3 * S + m];
+            } else {
+                w2 = wv(j - 2, m), w1 = wv(j - 1, m), w0 = wv(j, m), w_1 = wv(j + 1, m);
+            }
+            w_face_[(size_t)j * S + m] = uf[kb] + uf[kt] > 0.0 ? limited_upwind(w1, w2, w0)
+                                                                : limited_upwind(w0, w_1, w1);
+        }
+    }
+    // The whole stencil non-hydrostatic: a breaking, dry or thin column's w (its Keller box
+    // without pressure) fed into its neighbours' advection blew the surf zone of a 1:50
+    // foreshore up (validation/foreshore). hydro_near counts such columns within two cells.
+    int hydro_near = 0;
+    for (int c = 0; c <= std::min(2, n - 1); ++c) hydro_near += hydro_[c];
     for (int i = 0; i < n; ++i) {
-        // The whole stencil non-hydrostatic: a breaking, dry or thin column's w (its Keller box
-        // without pressure) fed into its neighbours' advection blew the surf zone of a 1:50
-        // foreshore up (validation/foreshore).
-        bool stencil = true;
-        for (int c = std::max(i - 2, 0); c <= std::min(i + 2, n - 1); ++c) stencil &= !hydro_[c];
-        if (!stencil) continue;
+        if (i >= 3) hydro_near -= hydro_[i - 3];
+        if (i >= 1 && i + 2 < n) hydro_near += hydro_[i + 2];
+        if (hydro_near > 0) continue;
         const double* uw = &u[(size_t)i * K];
         const double* ue = &u[(size_t)(i + 1) * K];
+        const double* wc = &w[(size_t)i * S];
+        const double* west = &w_face_[(size_t)i * S];
+        const double* east = &w_face_[(size_t)(i + 1) * S];
         const double dz = h_[i] / K;
         for (size_t m = 0; m < S; ++m) {
-            // Beyond the generating boundary the incident wave goes on: w extrapolated linearly
-            // (holding it constant there gave the steep wave a free second harmonic of 0.07 of
-            // the bound one rather than 0.05); at the east end (sponge, wall) constant.
-            auto wv = [&](int c) {
-                return c < 0 && n > 1 ? w[m] + c * (w[S + m] - w[m])
-                             : w[(size_t)std::min(c, n - 1) * S + m];
-            };
             const int kb = std::max((int)m - 1, 0), kt = std::min((int)m, K - 1);
             const double uc = 0.25 * (uw[kb] + uw[kt] + ue[kb] + ue[kt]);
-            const double w_east = uc > 0.0 ? limited_upwind(wv(i), wv(i - 1), wv(i + 1))
-                                            : limited_upwind(wv(i + 1), wv(i + 2), wv(i));
-            const double w_west = uc > 0.0 ? limited_upwind(wv(i - 1), wv(i - 2), wv(i))
-                                            : limited_upwind(wv(i), wv(i + 1), wv(i - 1));
-            double adv = uc * (w_east - w_west) / dx;
+            double adv = uc * (east[m] - west[m]) / dx;
             if (m > 0 && m < S - 1)
-                adv += omega_[(size_t)i * S + m] * (w[(size_t)i * S + m + 1] -
-                                                    w[(size_t)i * S + m - 1]) / (2.0 * dz);
+                adv += omega_[(size_t)i * S + m] * (wc[m + 1] - wc[m - 1]) / (2.0 * dz);
             w_old_[(size_t)i * S + m] -= dt * adv;
         }
     }

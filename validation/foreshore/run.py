@@ -7,8 +7,12 @@ x = 220 m and a dry beach to x = 245 m; JONSWAP Hm0 1.0 m, Tp 6 s, gamma 3.3 (s0
 200 components, order 2 (the bound long wave generated), 2 layers, dx 0.25 m (150 cells per
 peak wavelength at the toe), the hydrostatic front approximation.
 
-    python validation/foreshore/run.py run [RUN_DIR]       # resumable: run it again after a kill
+    python validation/foreshore/run.py run [RUN_DIR] [nonhydrostatic|hydrostatic] [CFL]
+    (resumable: run it again after a kill)
     python validation/foreshore/run.py analyse [RUN_DIR]
+
+`hydrostatic`: the same case as one hydrostatic layer (the nonlinear shallow-water equations),
+the reference the README compares the non-hydrostatic model's surf zone with.
 """
 
 from __future__ import annotations
@@ -34,14 +38,16 @@ GAUGES = [10.0, *np.arange(30.0, 201.0, 10.0), 205.0, 210.0, 215.0]
 RUN_DIR = Path(__file__).resolve().parent / "runs" / "foreshore"   # runs/: git-ignored
 
 
-def case() -> dict:
+def case(hydrostatic: bool = False, cfl: float = 0.5) -> dict:
+    model = {"layers": 1, "nonhydrostatic": False} if hydrostatic else {"layers": 2}
+    model["cflnumber"] = cfl
     return {
         "title": "foreshore 1:50, JONSWAP Hm0 1 m Tp 6 s, 1000 Tp",
         "solver": "wave_model",
         "numerics": {"tmax": SPIN_UP + DURATION},
         "domain": {"bathymetry": [[0.0, -DEPTH], [TOE, -DEPTH], [SHORE + 25.0, 0.5]],
                    "x_max": SHORE + 25.0},
-        "wave_model": {"dx": 0.25, "layers": 2, "breaking": True, "output_interval": 0.2,
+        "wave_model": {"dx": 0.25, **model, "breaking": True, "output_interval": 0.2,
                        "incident": {"type": "spectrum", "hm0": HM0, "tp": TP, "gamma": 3.3,
                                     "components": 200, "discretisation": "uneven", "seed": 7,
                                     "order": 2, "ramp_time": 2 * TP}},
@@ -91,9 +97,9 @@ def battjes_janssen(x0: float, hrms0: float, fp: float, gamma: float, alpha: flo
     return tuple(np.array(c) for c in zip(*rows, strict=True))
 
 
-def run(run_dir: Path) -> None:
+def run(run_dir: Path, variant: str = "nonhydrostatic", cfl: str = "0.5") -> None:
     start = time.time()
-    run_to_end(validate_case(case()), run_dir, threads=1)
+    run_to_end(validate_case(case(variant == "hydrostatic", float(cfl))), run_dir, threads=1)
     print(f"done in {time.time() - start:.0f} s (this call)")
 
 
@@ -132,4 +138,4 @@ def analyse(run_dir: Path) -> None:
 if __name__ == "__main__":
     command = sys.argv[1] if len(sys.argv) > 1 else "run"
     where = Path(sys.argv[2]) if len(sys.argv) > 2 else RUN_DIR
-    {"run": run, "analyse": analyse}[command](where)
+    {"run": run, "analyse": analyse}[command](where, *sys.argv[3:])
