@@ -475,29 +475,20 @@ void WaveModel::advect_vertical_velocity(double dt) {
     w_face_.resize((size_t)(n + 1) * S);
     for (int j = 0; j <= n; ++j) {
         const double* uf = &u[(size_t)j * K];
-        const bool inner = j >= 2 && j + 1 < n;  // the stencil j - 2 .. j + 1 in the grid
-        const double* wb = inner ? &w[(size_t)(j - 2) * S] : nullptr;
         for (size_t m = 0; m < S; ++m) {
             const int kb = std::max((int)m - 1, 0), kt = std::min((int)m, K - 1);
-            double w2, w1, w0, w_1;  // w at columns j - 2, j - 1, j, j + 1
-            if (inner) {
-                w2 = wb[m], w1 = wb[S + m], w0 = wb[2 * S + m], w_1 = wb[3 * S + m];
-            } else {
-                w2 = wv(j - 2, m), w1 = wv(j - 1, m), w0 = wv(j, m), w_1 = wv(j + 1, m);
-            }
-            w_face_[(size_t)j * S + m] = uf[kb] + uf[kt] > 0.0 ? limited_upwind(w1, w2, w0)
-                                                                : limited_upwind(w0, w_1, w1);
+            w_face_[(size_t)j * S + m] =
+                uf[kb] + uf[kt] > 0.0 ? limited_upwind(wv(j - 1, m), wv(j - 2, m), wv(j, m))
+                                      : limited_upwind(wv(j, m), wv(j + 1, m), wv(j - 1, m));
         }
     }
     // The whole stencil non-hydrostatic: a breaking, dry or thin column's w (its Keller box
     // without pressure) fed into its neighbours' advection blew the surf zone of a 1:50
-    // foreshore up (validation/foreshore). hydro_near counts such columns within two cells.
-    int hydro_near = 0;
-    for (int c = 0; c <= std::min(2, n - 1); ++c) hydro_near += hydro_[c];
+    // foreshore up (validation/foreshore).
     for (int i = 0; i < n; ++i) {
-        if (i >= 3) hydro_near -= hydro_[i - 3];
-        if (i >= 1 && i + 2 < n) hydro_near += hydro_[i + 2];
-        if (hydro_near > 0) continue;
+        bool stencil = true;
+        for (int c = std::max(i - 2, 0); c <= std::min(i + 2, n - 1); ++c) stencil &= !hydro_[c];
+        if (!stencil) continue;
         const double* uw = &u[(size_t)i * K];
         const double* ue = &u[(size_t)(i + 1) * K];
         const double* wc = &w[(size_t)i * S];
