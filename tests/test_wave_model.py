@@ -283,15 +283,14 @@ def test_a_steep_regular_wave_keeps_its_first_harmonic_and_stokes_bound_second_h
                                 sponge_width=13.57)
     xs = np.arange(2.0, 20.01, 0.25)
     late = flume.run(60.0, xs, 0.05).sel(time=slice(30.0, 59.99))  # 15 periods, whole
-    t, eta = late["time"].values, late["eta"].values
-    omega = 2 * np.pi / period
-    first = 2 * np.mean(eta * np.exp(-1j * omega * t)[:, None], axis=0)
-    second = 2 * np.mean(eta * np.exp(-2j * omega * t)[:, None], axis=0)
+    amplitude, phase = harmonic_fit(late["time"].values, late["eta"].values,
+                                    [1 / period, 2 / period])
+    first, second = amplitude * np.exp(-1j * phase)  # a cos(w t - phi) = Re(a e^-i phi e^i w t)
     slope, mean = np.polyfit(xs - xs.mean(), np.abs(first), 1)
     assert abs(slope * 18.0 / mean) < 0.01, slope * 18.0 / mean
     assert mean == pytest.approx(height / 2, rel=0.02)
 
-    k = wavenumber(omega, depth)
+    k = wavenumber(2 * np.pi / period, depth)
     coth = 1 / np.tanh(k * depth)
     stokes = k * (height / 2) / 4 * coth * (3 * coth**2 - 1)  # a2 / a1 (Dean & Dalrymple 1991)
     ratio = second / (first**2 / np.abs(first))
