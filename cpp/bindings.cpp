@@ -229,6 +229,7 @@ NB_MODULE(_core, m) {
         .def_rw("dx", &hf::WaveModelParams::dx)
         .def_rw("g", &hf::WaveModelParams::g)
         .def_rw("manning", &hf::WaveModelParams::manning)
+        .def_rw("vertical_mixing", &hf::WaveModelParams::vertical_mixing)
         .def_rw("nonhydrostatic", &hf::WaveModelParams::nonhydrostatic)
         .def_rw("min_depth", &hf::WaveModelParams::min_depth)
         .def_rw("breaking", &hf::WaveModelParams::breaking)

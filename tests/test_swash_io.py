@@ -91,6 +91,7 @@ def test_export_swash_writes_a_command_file_our_reader_understands(tmp_path):
     text = path.read_text()
     assert "BOUNDCOND SIDE WEST BTYPE WEAK SMOOTHING 4 SEC ADDBOUNDWAVE CON REGULAR 0.1 2" in text
     assert "SPONGELAYER EAST 5" in text and "FRICTION MANNING 0.012" in text
+    assert "VISCOSITY VERTICAL KEPS" in text
     assert "COMPUTE 000000.000" in text and text.rstrip().endswith("STOP")
     assert seconds_to_hhmmss(75.5) == "000115.500"
     cmds = read_commands(path)

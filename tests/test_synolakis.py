@@ -50,8 +50,10 @@ def test_non_breaking_run_up_within_10_percent_of_the_lab():
 
 def test_breaking_run_up_within_15_percent_of_the_lab_and_the_backwash_completes():
     # H/d = 0.3 breaks on the slope (hydrostatic front approximation); lab R/d 0.530 (mean of
-    # the 9 runs within 0.03). Measured with 3 layers: R/d 0.486 (-8.5 %; with first-order
-    # upwinding 0.537, +1 %), and the run goes on through the backwash to t* = 80. Without
-    # vertical advection it was 0.462 (-13 %) and became unstable in the backwash at t* = 61-66.
+    # the 9 runs within 0.03). Measured with 3 layers: R/d 0.528 (-0.4 %), and the run goes on
+    # through the backwash to t* = 80. Before the layers mixed it was 0.486: the middle layer
+    # of the run-up sheet stood still under the two others. Without vertical advection it was
+    # 0.462 (-13 %) and became unstable in the backwash at t* = 61-66; with a non-hydrostatic
+    # pressure gradient across the backwash's depth jumps, at t* = 51-58 (2-4 layers).
     r = model_run_up(0.3, 3, 80.0, land=20.0)
     assert r == pytest.approx(lab_run_up(0.3, 0.03), rel=0.15)

@@ -78,7 +78,13 @@ void WaveModel::step(double dt, const std::vector<double>& u_west,
             level = wet_stencil ? limited_upwind(zeta[b], zeta[j + 1], zeta[a]) : zeta[b];
         hface_[j] = std::max(level + std::min(depth[a], depth[b]), 0.0);
         open_[j] = hface_[j] > hmin;
-        nh_face_[j] = open_[j] && wet_[a] && wet_[b] && j > 0 && j < n;
+        // The non-hydrostatic pressure acts across open faces between wet cells, but not across
+        // a jump of the water depth by half or more within one face, where the
+        // sigma interfaces' slope terms of P_k are no longer small: with them a backwash jump
+        // piled one cell up (Synolakis H/d = 0.3 blew up in the backwash with 2 and 4 layers,
+        // and with 3 once the layers mixed).
+        nh_face_[j] = open_[j] && wet_[a] && wet_[b] && j > 0 && j < n &&
+                      std::fabs(h_[a] - h_[b]) < 0.5 * std::max(h_[a], h_[b]);
         if (!open_[j])
             for (int k = 0; k < K; ++k) u[(size_t)j * K + k] = 0.0;
     }
@@ -263,6 +269,8 @@ void WaveModel::predictor(double dt) {
             const double cf = g * p_.manning * p_.manning / std::cbrt(hf);
             ustar_[f] /= 1.0 + dt * cf * std::fabs(ustar_[f]) * K / hf;
         }
+        const auto deep = [&](int i) { return wet_[i] && h_[i] >= 0.4 * p_.dx; };
+        if (p_.vertical_mixing && K > 1 && deep(j - 1) && deep(j)) mix_vertically(j, dt);
     }
     // Slope terms u_m dz_m/dx of omega at every interface, from the predictor velocities.
     for (int i = 0; i < n; ++i) {
@@ -278,6 +286,38 @@ void WaveModel::predictor(double dt) {
             slope_u_[(size_t)i * (K + 1) + m] = uc * (dbed + m * dlayer);
         }
     }
+}
+
+// u_k <- u_k + dt/dz (tau_{k+1} - tau_k) at face j, tau_m = nu_m (u_m - u_{m-1}) / dz at the
+// interfaces m = 1..K-1 (no stress through the surface; the bed's is the friction above),
+// solved for the new u (Thomas algorithm) with nu_m = l_m^2 |u*_m - u*_{m-1}| / dz: the layers'
+// sum, so the depth-mean velocity, is unchanged.
+void WaveModel::mix_vertically(int j, double dt) {
+    constexpr double kappa = 0.41;
+    constexpr int max_layers = 16;
+    const int K = p_.layers;
+    const double h = hface_[j];
+    if (h <= p_.min_depth) return;
+    double* uk = &ustar_[(size_t)j * K];
+    const double dz = h / K;
+    double a[max_layers + 1], c[max_layers], d[max_layers];
+    a[0] = a[K] = 0.0;
+    for (int m = 1; m < K; ++m) {
+        const double s = double(m) / K;
+        const double l = kappa * h * s * std::sqrt(1.0 - s);
+        a[m] = dt * l * l * std::fabs(uk[m] - uk[m - 1]) / (dz * dz * dz);
+    }
+    // Row k: -a_k u_{k-1} + (1 + a_k + a_{k+1}) u_k - a_{k+1} u_{k+1} = u*_k.
+    double prev_c = 0.0, prev_d = 0.0;
+    for (int k = 0; k < K; ++k) {
+        const double denom = 1.0 + a[k] + a[k + 1] - a[k] * prev_c;
+        c[k] = a[k + 1] / denom;
+        d[k] = (uk[k] + a[k] * prev_d) / denom;
+        prev_c = c[k];
+        prev_d = d[k];
+    }
+    uk[K - 1] = d[K - 1];
+    for (int k = K - 2; k >= 0; --k) uk[k] = d[k] + c[k] * uk[k + 1];
 }
 
 // Momentum-conservative advection at face j, layer k (Stelling & Duinmeijer 2003):

@@ -26,7 +26,8 @@
 // Wetting and drying (Stelling & Duinmeijer 2003): the face depth is the upwind water level
 // over the higher of the two beds; faces shallower than min_depth are closed, cells shallower
 // are dry and hydrostatic (q = 0), as are faces next to a dry cell, and columns shallower than
-// 0.4 dx are hydrostatic.
+// 0.4 dx are hydrostatic; a face across which the water depth changes by half or more carries
+// no non-hydrostatic pressure gradient (a backwash jump).
 // Breaking: the hydrostatic front approximation (Smit, Zijlema & Stelling 2013): a column
 // whose surface rises faster than alpha sqrt(g h) (alpha = 0.6) starts to break, and a column
 // next to a breaking one keeps breaking while it rises faster than beta sqrt(g h) (beta = 0.3).
@@ -34,6 +35,15 @@
 // the faces between it and its neighbours keep their pressure gradient, so the non-breaking
 // side can still correct the flow it hands over (without that the vertical velocity behind a
 // bore front grows without bound).
+// Vertical mixing (optional, on by default in the case schema): the turbulent shear stress
+// tau/rho = nu_t du/dz between the layers with Prandtl's mixing length, nu_t = l^2 |du/dz|,
+// l = kappa z sqrt(1 - z/h) (z above the bed, kappa = 0.41), the length that gives uniform
+// open-channel flow its log law and parabolic eddy viscosity (Nezu & Nakagawa 1993, ch. 3),
+// implicit in u with nu_t from the predictor's velocities. Without it nothing limits the shear
+// between the layers: in the surf zone of a 1:50 foreshore the breaking fronts drove the bed
+// layer offshore at 1-3 m/s and the surface layer onshore as fast, whose momentum flux emptied
+// the surf zone instead of setting the level up (validation/foreshore). Its cost to unbroken
+// waves is cubic in their small layer shear.
 // Advection: momentum-conservative (Stelling & Duinmeijer 2003, upwind, second order limited
 // by van Leer) everywhere,
 // so a bore moves with the jump speed of its momentum balance; vertical advection through the
@@ -61,6 +71,7 @@ struct WaveModelParams {
     bool breaking = false;  // hydrostatic front approximation
     double alpha = 0.0;     // onset: d zeta/dt > alpha sqrt(g h)
     double beta = 0.0;      // persistence next to a breaking column: d zeta/dt > beta sqrt(g h)
+    bool vertical_mixing = false;  // turbulent shear stress between the layers (mixing length)
 };
 
 class WaveModel {
@@ -114,6 +125,7 @@ private:
     void advect_vertical_velocity(double dt);
     void update_breaking(const std::vector<double>& zeta_old, double dt);
     double conservative_advection(int j, int k) const;
+    void mix_vertically(int j, double dt);
     void assemble(double dt);
     // u_out -= dt P_k(q) at the faces where the non-hydrostatic pressure acts.
     void subtract_pressure_gradient(const std::vector<double>& qv, double dt,

@@ -23,14 +23,13 @@ from pathlib import Path
 
 import numpy as np
 import xarray as xr
-from scipy.optimize import brentq
 
 from hybridflume.analysis.spectral import spectral_parameters, variance_spectrum
 from hybridflume.case.schema import validate_case
 from hybridflume.runs import run_to_end
-from hybridflume.waves.dispersion import group_velocity_ratio, wavenumber
+from hybridflume.waves.surf_zone import battjes_janssen, battjes_stive_gamma
 
-G, DEPTH, TOE, SLOPE, HM0, TP = 9.81, 4.0, 20.0, 50.0, 1.0, 6.0
+DEPTH, TOE, SLOPE, HM0, TP = 4.0, 20.0, 50.0, 1.0, 6.0
 SHORE = TOE + SLOPE * DEPTH
 SPIN_UP = 100.0                  # s: the sea has crossed the foreshore (c_g 6 m/s at the toe)
 DURATION = 1000 * TP
@@ -59,44 +58,6 @@ def still_depth(x):
     return np.where(x < TOE, DEPTH, DEPTH - (x - TOE) / SLOPE)
 
 
-def breaking_fraction(b2: float) -> float:
-    """Q_b of (1 - Q_b) / ln Q_b = -b2, b2 = (Hrms / Hm)^2 < 1 (Battjes & Janssen 1978 eq. 12):
-    the root below b2 (1 - q + b2 ln q rises to q = b2, then falls to its other root, q = 1)."""
-    return brentq(lambda q: (1 - q) + b2 * np.log(q), 1e-300, b2)
-
-
-def battjes_janssen(x0: float, hrms0: float, fp: float, gamma: float, alpha: float = 1.0,
-                    dx: float = 0.05):
-    """Hrms and set-up from x0 shorewards: d(E c_g)/dx = -D with D = alpha/4 rho g fp Q_b Hm^2,
-    Hm = 0.88/k tanh(gamma k h / 0.88), (1 - Q_b) / ln Q_b = -(Hrms / Hm)^2 (Battjes & Janssen
-    1978 eqs. 10, 12, 19, with the peak frequency's k and c_g), and d eta/dx = -dS_xx/dx /
-    (rho g (h + eta)), S_xx = E (2 n - 1/2) (Longuet-Higgins & Stewart 1964), E = rho g Hrms^2/8;
-    up to where h + eta is 5 cm."""
-    omega = 2 * np.pi * fp
-    rows, x, eta, flux, s_prev = [], x0, 0.0, None, None
-    while True:
-        h = float(still_depth(np.array(x))) + eta
-        if h < 0.05:
-            break
-        k = wavenumber(omega, h)
-        n = group_velocity_ratio(k * h)
-        cg = n * omega / k
-        flux = G * hrms0**2 / 8 * cg if flux is None else flux
-        if flux <= 0:
-            break
-        hrms = np.sqrt(8 * flux / (G * cg))
-        s_xx = G * hrms**2 / 8 * (2 * n - 0.5)
-        eta -= 0.0 if s_prev is None else (s_xx - s_prev) / (G * h)
-        s_prev = s_xx
-        rows.append((x, hrms, eta))
-        hm = 0.88 / k * np.tanh(gamma * k * h / 0.88)
-        b2 = (hrms / hm) ** 2
-        qb = 1.0 if b2 >= 1.0 else breaking_fraction(b2)
-        flux -= dx * alpha / 4 * G * fp * qb * hm**2
-        x += dx
-    return tuple(np.array(c) for c in zip(*rows, strict=True))
-
-
 def run(run_dir: Path, variant: str = "nonhydrostatic", cfl: str = "0.5") -> None:
     start = time.time()
     run_to_end(validate_case(case(variant == "hydrostatic", float(cfl))), run_dir, threads=1)
@@ -121,10 +82,10 @@ def analyse(run_dir: Path) -> None:
         rows.append((x, float(still_depth(np.array(x))), short.hm0, short.tm_10, long,
                      float(eta.mean())))
     toe = next(r for r in rows if r[0] >= TOE)
-    s0 = toe[2] / np.sqrt(2) / (G * TP**2 / (2 * np.pi))
-    gamma = 0.5 + 0.4 * np.tanh(33 * s0)   # Battjes & Stive (1985) eq. 12, deep-water Hrms
-    bx, bh, bs = battjes_janssen(toe[0], toe[2] / np.sqrt(2), fp, gamma)
-    print(f"Battjes & Janssen from x = {toe[0]:g} m: gamma {gamma:.3f} (s0 {s0:.4f}), alpha 1")
+    gamma = battjes_stive_gamma(toe[2] / np.sqrt(2), TP)
+    bj = battjes_janssen(toe[0], toe[2] / np.sqrt(2), fp, still_depth, gamma)
+    bx, bh, bs = bj.x, bj.hrms, bj.setup
+    print(f"Battjes & Janssen from x = {toe[0]:g} m: gamma {gamma:.3f} (Battjes & Stive), alpha 1")
     print("   x [m]   d [m]  Hm0 [m]  BJ Hm0  diff    Hm0/d  Tm-1,0 [s]  Hm0 IG [m]  "
           "set-up [m]  BJ set-up")
     for x, d, hm0, tm, ig, mean in rows:

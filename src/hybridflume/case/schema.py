@@ -556,6 +556,9 @@ class WaveModelSettings(_Strict):
     breaking: bool = Field(True, description="hydrostatic front approximation (Smit et al. 2013)")
     breaking_alpha: float = Field(0.6, gt=0, description="onset: d eta/dt > alpha sqrt(g h)")
     breaking_beta: float = Field(0.3, gt=0, description="persistence: d eta/dt > beta sqrt(g h)")
+    vertical_mixing: bool = Field(
+        True, description="turbulent shear stress between the layers, Prandtl's mixing length "
+        "(limits the surf zone's undertow; SWASH: VISCOSITY VERTICAL)")
     output_interval: float = Field(0.05, gt=0, description="time between gauge samples [s]")
     profile_interval: float | None = Field(
         None, gt=0, description="time between profiles of eta and u along the flume [s]")

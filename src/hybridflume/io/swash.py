@@ -387,6 +387,10 @@ def export_swash(case, out_dir: str | Path) -> Path:
         lines.append(f"SPONGELAYER EAST {s.sponge_width:g}")
     if s.manning > 0:
         lines.append(f"FRICTION MANNING {s.manning:g}")
+    if s.vertical_mixing and s.layers > 1:
+        # SWASH's k-epsilon closure: the nearest of its vertical mixing models to the mixing
+        # length here (its local-equilibrium limit).
+        lines.append("VISCOSITY VERTICAL KEPS")
     if s.nonhydrostatic:
         lines.append("NONHYDROSTATIC BOX 1.0")
         if s.breaking:

@@ -51,7 +51,8 @@ class WaveModelRun(SolverRun):
         self.flume = NonHydrostaticFlume(depth, s.dx, s.layers, incident, s.sponge_width,
                                          s.manning, s.cflnumber, s.nonhydrostatic,
                                          self.setup.g, breaking=s.breaking,
-                                         alpha=s.breaking_alpha, beta=s.breaking_beta)
+                                         alpha=s.breaking_alpha, beta=s.breaking_beta,
+                                         vertical_mixing=s.vertical_mixing)
         self.open_directory(resume, overwrite, self.setup)
         self.x0 = case.domain.x_min
         self.gauges = [g for g in case.gauges if g.kind in ("elevation", "velocity")]
