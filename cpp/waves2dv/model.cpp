@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -30,6 +31,7 @@ WaveModel::WaveModel(const WaveModelParams& p, std::vector<double> d) : depth(st
     wet_.assign(n, 1);
     hydro_.assign(n, 0);
     breaking.assign(n, 0);
+    broken_at.assign(n, -std::numeric_limits<double>::infinity());
     open_.assign(n + 1, 1);
     nh_face_.assign(n + 1, 0);
     u.assign((size_t)(n + 1) * K, 0.0);
@@ -116,8 +118,8 @@ void WaveModel::step(double dt, const std::vector<double>& u_west,
         for (int j = sponge_start_; j <= n; ++j)
             for (int k = 0; k < K; ++k) u[(size_t)j * K + k] *= 1.0 - sponge_face_[j];
     }
-    if (p_.nonhydrostatic && p_.breaking) update_breaking(zeta_old_, dt);
     time += dt;
+    if (p_.nonhydrostatic && p_.breaking) update_breaking(zeta_old_, dt);
 }
 
 void WaveModel::update_breaking(const std::vector<double>& zeta_old, double dt) {
@@ -130,6 +132,7 @@ void WaveModel::update_breaking(const std::vector<double>& zeta_old, double dt) 
         const bool near = breaking[i] || (i > 0 && breaking[i - 1]) ||
                           (i < n - 1 && breaking[i + 1]);
         next[i] = rise > p_.alpha * c || (near && rise > p_.beta * c);
+        if (next[i]) broken_at[i] = time;
     }
     breaking.swap(next);
 }
@@ -218,6 +221,11 @@ void WaveModel::predictor(double dt) {
     const int K = p_.layers, n = p_.nx;
     const double dx = p_.dx, g = p_.g;
     ustar_ = u;
+    // Columns where a wave has broken within the mixing memory (and not thin: there the bed's
+    // friction shapes the sheet).
+    const auto turbulent = [&](int i) {
+        return wet_[i] && h_[i] >= 0.4 * dx && time - broken_at[i] < p_.mixing_memory;
+    };
     // Velocity through the layer interfaces relative to them, from the layer continuity
     // dh_k/dt + d(h_k u_k)/dx + omega_{k+1} - omega_k = 0 with equidistant layers
     // (dh_k/dt = dh/dt / K) and omega = 0 at the bed and the surface (Zijlema & Stelling 2005).
@@ -269,8 +277,7 @@ void WaveModel::predictor(double dt) {
             const double cf = g * p_.manning * p_.manning / std::cbrt(hf);
             ustar_[f] /= 1.0 + dt * cf * std::fabs(ustar_[f]) * K / hf;
         }
-        const auto deep = [&](int i) { return wet_[i] && h_[i] >= 0.4 * p_.dx; };
-        if (p_.vertical_mixing && K > 1 && deep(j - 1) && deep(j)) mix_vertically(j, dt);
+        if (p_.vertical_mixing && K > 1 && turbulent(j - 1) && turbulent(j)) mix_vertically(j, dt);
     }
     // Slope terms u_m dz_m/dx of omega at every interface, from the predictor velocities.
     for (int i = 0; i < n; ++i) {

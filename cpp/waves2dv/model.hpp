@@ -35,15 +35,17 @@
 // the faces between it and its neighbours keep their pressure gradient, so the non-breaking
 // side can still correct the flow it hands over (without that the vertical velocity behind a
 // bore front grows without bound).
-// Vertical mixing (optional, on by default in the case schema): the turbulent shear stress
+// Vertical mixing (optional, on by default in the case schema) in the surf zone, the columns
+// where a wave broke within the last mixing_memory seconds: the turbulent shear stress
 // tau/rho = nu_t du/dz between the layers with Prandtl's mixing length, nu_t = l^2 |du/dz|,
 // l = kappa z sqrt(1 - z/h) (z above the bed, kappa = 0.41), the length that gives uniform
 // open-channel flow its log law and parabolic eddy viscosity (Nezu & Nakagawa 1993, ch. 3),
 // implicit in u with nu_t from the predictor's velocities. Without it nothing limits the shear
 // between the layers: in the surf zone of a 1:50 foreshore the breaking fronts drove the bed
 // layer offshore at 1-3 m/s and the surface layer onshore as fast, whose momentum flux emptied
-// the surf zone instead of setting the level up (validation/foreshore). Its cost to unbroken
-// waves is cubic in their small layer shear.
+// the surf zone instead of setting the level up (validation/foreshore). Outside the surf
+// zone the shear of the layers is the waves' own, irrotational, and mixing it flattened their
+// vertical structure: a 3-layer kd 1.3 wave grew 1.8 % over 6 m (tests/test_coupling.py).
 // Advection: momentum-conservative (Stelling & Duinmeijer 2003, upwind, second order limited
 // by van Leer) everywhere,
 // so a bore moves with the jump speed of its momentum balance; vertical advection through the
@@ -72,6 +74,7 @@ struct WaveModelParams {
     double alpha = 0.0;     // onset: d zeta/dt > alpha sqrt(g h)
     double beta = 0.0;      // persistence next to a breaking column: d zeta/dt > beta sqrt(g h)
     bool vertical_mixing = false;  // turbulent shear stress between the layers (mixing length)
+    double mixing_memory = 0.0;    // [s] mixing where a wave broke within this time
 };
 
 class WaveModel {
@@ -111,6 +114,7 @@ public:
     std::vector<double> zeta, u, w, q;   // zeta[i], u[j*K+k], w[i*(K+1)+m], q[i*(K+1)+m]
     std::vector<double> depth;           // still-water depth d[i] (bed at z = -d)
     std::vector<uint8_t> breaking;       // columns breaking (hydrostatic) in the next step
+    std::vector<double> broken_at;       // time each column last broke (-inf: never)
     double time = 0.0;
 
 private:
