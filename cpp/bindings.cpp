@@ -230,7 +230,6 @@ NB_MODULE(_core, m) {
         .def_rw("g", &hf::WaveModelParams::g)
         .def_rw("manning", &hf::WaveModelParams::manning)
         .def_rw("vertical_mixing", &hf::WaveModelParams::vertical_mixing)
-        .def_rw("mixing_memory", &hf::WaveModelParams::mixing_memory)
         .def_rw("nonhydrostatic", &hf::WaveModelParams::nonhydrostatic)
         .def_rw("min_depth", &hf::WaveModelParams::min_depth)
         .def_rw("breaking", &hf::WaveModelParams::breaking)
@@ -263,9 +262,6 @@ NB_MODULE(_core, m) {
                      nb::for_getter(nb::rv_policy::automatic))
         .def_prop_rw("breaking", [](hf::WaveModel& m) { return to_numpy(m.breaking); },
                      [](hf::WaveModel& m, Array1<uint8_t> v) { m.breaking = to_vector(v); },
-                     nb::for_getter(nb::rv_policy::automatic))
-        .def_prop_rw("broken_at", [](hf::WaveModel& m) { return to_numpy(m.broken_at); },
-                     [](hf::WaveModel& m, Array1<double> v) { m.broken_at = to_vector(v); },
                      nb::for_getter(nb::rv_policy::automatic))
         .def_prop_ro("q", [](hf::WaveModel& m) { return to_numpy(m.q); },
                      nb::rv_policy::automatic)

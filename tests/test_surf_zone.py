@@ -25,7 +25,6 @@ def test_mixing_decays_a_layer_shear_by_the_mixing_length_law_and_keeps_the_mean
     u = np.tile(U * (2 * sigma - 1), (41, 1))
     u[[0, -1]] = 0.0
     flume.model.u = u.ravel()
-    flume.model.broken_at = np.zeros(40)   # as if a wave had just broken in every column
     flume.advance_to(5.0)
     mid = flume.model.u.reshape(41, layers)[20]
     assert abs(mid.mean()) < 2e-3 * U   # the walls' flux tilts the surface a little
@@ -61,9 +60,9 @@ def test_battjes_janssen_without_breaking_is_linear_shoaling_and_set_down():
 def test_an_irregular_sea_on_a_1_30_beach_sets_the_level_up_as_battjes_janssen(tmp_path):
     # JONSWAP Hm0 0.1 m, Tp 2 s from d = 0.5 m onto 1:30 (lab scale of validation/foreshore),
     # 2 layers, dx 0.025 m, 100 Tp after 30 s. Measured: Hm0 +1.4 / +2.6 % of Battjes &
-    # Janssen where it shoals (d 0.3 / 0.23 m; over 150 Tp +0.6 %), +8 .. +20 % in the surf
+    # Janssen where it shoals (d 0.3 / 0.23 m; over 150 Tp +0.6 %), +8 .. +19 % in the surf
     # zone (the model breaks late at this dx; at dx 0.0125 m -5 .. +11 %); the mean level at
-    # d = 0.067 / 0.05 m +2.6 / +3.8 mm against +5.0 / +6.3 mm. Without the vertical mixing the
+    # d = 0.067 / 0.05 m +2.4 / +3.6 mm against +4.9 / +6.2 mm. Without the vertical mixing the
     # bed layer ran offshore under an onshore surface layer and the surf zone drained: -27 /
     # -28 mm there.
     depth, toe, slope, hm0, tp = 0.5, 4.0, 30.0, 0.10, 2.0

@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -31,7 +30,6 @@ WaveModel::WaveModel(const WaveModelParams& p, std::vector<double> d) : depth(st
     wet_.assign(n, 1);
     hydro_.assign(n, 0);
     breaking.assign(n, 0);
-    broken_at.assign(n, -std::numeric_limits<double>::infinity());
     open_.assign(n + 1, 1);
     nh_face_.assign(n + 1, 0);
     u.assign((size_t)(n + 1) * K, 0.0);
@@ -118,8 +116,8 @@ void WaveModel::step(double dt, const std::vector<double>& u_west,
         for (int j = sponge_start_; j <= n; ++j)
             for (int k = 0; k < K; ++k) u[(size_t)j * K + k] *= 1.0 - sponge_face_[j];
     }
-    time += dt;
     if (p_.nonhydrostatic && p_.breaking) update_breaking(zeta_old_, dt);
+    time += dt;
 }
 
 void WaveModel::update_breaking(const std::vector<double>& zeta_old, double dt) {
@@ -132,7 +130,6 @@ void WaveModel::update_breaking(const std::vector<double>& zeta_old, double dt) 
         const bool near = breaking[i] || (i > 0 && breaking[i - 1]) ||
                           (i < n - 1 && breaking[i + 1]);
         next[i] = rise > p_.alpha * c || (near && rise > p_.beta * c);
-        if (next[i]) broken_at[i] = time;
     }
     breaking.swap(next);
 }
@@ -221,11 +218,8 @@ void WaveModel::predictor(double dt) {
     const int K = p_.layers, n = p_.nx;
     const double dx = p_.dx, g = p_.g;
     ustar_ = u;
-    // Columns where a wave has broken within the mixing memory (and not thin: there the bed's
-    // friction shapes the sheet).
-    const auto turbulent = [&](int i) {
-        return wet_[i] && h_[i] >= 0.4 * dx && time - broken_at[i] < p_.mixing_memory;
-    };
+    // Not in thin water, whose sheet the bed's friction shapes.
+    const auto deep = [&](int i) { return wet_[i] && h_[i] >= 0.4 * dx; };
     // Velocity through the layer interfaces relative to them, from the layer continuity
     // dh_k/dt + d(h_k u_k)/dx + omega_{k+1} - omega_k = 0 with equidistant layers
     // (dh_k/dt = dh/dt / K) and omega = 0 at the bed and the surface (Zijlema & Stelling 2005).
@@ -277,7 +271,7 @@ void WaveModel::predictor(double dt) {
             const double cf = g * p_.manning * p_.manning / std::cbrt(hf);
             ustar_[f] /= 1.0 + dt * cf * std::fabs(ustar_[f]) * K / hf;
         }
-        if (p_.vertical_mixing && K > 1 && turbulent(j - 1) && turbulent(j)) mix_vertically(j, dt);
+        if (p_.vertical_mixing && K > 1 && deep(j - 1) && deep(j)) mix_vertically(j, dt);
     }
     // Slope terms u_m dz_m/dx of omega at every interface, from the predictor velocities.
     for (int i = 0; i < n; ++i) {
@@ -297,8 +291,9 @@ void WaveModel::predictor(double dt) {
 
 // u_k <- u_k + dt/dz (tau_{k+1} - tau_k) at face j, tau_m = nu_m (u_m - u_{m-1}) / dz at the
 // interfaces m = 1..K-1 (no stress through the surface; the bed's is the friction above),
-// solved for the new u (Thomas algorithm) with nu_m = l_m^2 |u*_m - u*_{m-1}| / dz: the layers'
-// sum, so the depth-mean velocity, is unchanged.
+// solved for the new u (Thomas algorithm) with nu_m = l_m^2 |omega_m| from the predictor's
+// velocities, omega = du/dz - dw/dx the vorticity at the face's interface: the layers' sum,
+// so the depth-mean velocity, is unchanged.
 void WaveModel::mix_vertically(int j, double dt) {
     constexpr double kappa = 0.41;
     constexpr int max_layers = 16;
@@ -307,12 +302,15 @@ void WaveModel::mix_vertically(int j, double dt) {
     if (h <= p_.min_depth) return;
     double* uk = &ustar_[(size_t)j * K];
     const double dz = h / K;
-    double a[max_layers + 1], c[max_layers], d[max_layers];
-    a[0] = a[K] = 0.0;
+    double a[max_layers + 1] = {}, c[max_layers] = {}, d[max_layers] = {};  // a_0 = a_K = 0
     for (int m = 1; m < K; ++m) {
         const double s = double(m) / K;
         const double l = kappa * h * s * std::sqrt(1.0 - s);
-        a[m] = dt * l * l * std::fabs(uk[m] - uk[m - 1]) / (dz * dz * dz);
+        const double* w_a = &w[(size_t)(j - 1) * (K + 1)];
+        const double* w_b = &w[(size_t)j * (K + 1)];
+        const double dwdx = (w_b[m] - w_a[m]) / p_.dx;
+        const double vorticity = (uk[m] - uk[m - 1]) / dz - dwdx;
+        a[m] = dt * l * l * std::fabs(vorticity) / (dz * dz);
     }
     // Row k: -a_k u_{k-1} + (1 + a_k + a_{k+1}) u_k - a_{k+1} u_{k+1} = u*_k.
     double prev_c = 0.0, prev_d = 0.0;

@@ -35,17 +35,17 @@
 // the faces between it and its neighbours keep their pressure gradient, so the non-breaking
 // side can still correct the flow it hands over (without that the vertical velocity behind a
 // bore front grows without bound).
-// Vertical mixing (optional, on by default in the case schema) in the surf zone, the columns
-// where a wave broke within the last mixing_memory seconds: the turbulent shear stress
-// tau/rho = nu_t du/dz between the layers with Prandtl's mixing length, nu_t = l^2 |du/dz|,
-// l = kappa z sqrt(1 - z/h) (z above the bed, kappa = 0.41), the length that gives uniform
-// open-channel flow its log law and parabolic eddy viscosity (Nezu & Nakagawa 1993, ch. 3),
-// implicit in u with nu_t from the predictor's velocities. Without it nothing limits the shear
-// between the layers: in the surf zone of a 1:50 foreshore the breaking fronts drove the bed
-// layer offshore at 1-3 m/s and the surface layer onshore as fast, whose momentum flux emptied
-// the surf zone instead of setting the level up (validation/foreshore). Outside the surf
-// zone the shear of the layers is the waves' own, irrotational, and mixing it flattened their
-// vertical structure: a 3-layer kd 1.3 wave grew 1.8 % over 6 m (tests/test_coupling.py).
+// Vertical mixing (optional, on by default in the case schema): the turbulent shear stress
+// tau/rho = nu_t du/dz between the layers with Prandtl's mixing length, l = kappa z sqrt(1 - z/h)
+// (z above the bed, kappa = 0.41), the length that gives uniform open-channel flow its log law
+// and parabolic eddy viscosity (Nezu & Nakagawa 1993, ch. 3), and nu_t = l^2 |omega| with the
+// vorticity omega = du/dz - dw/dx as Baldwin & Lomax (1978) take it, implicit in u. Without it
+// nothing limits the shear between the layers: in the surf zone of a 1:50 foreshore the bores
+// drove the bed layer offshore at 1-3 m/s and the surface layer onshore as fast, whose
+// momentum flux emptied the surf zone instead of setting the level up (validation/foreshore).
+// The vorticity rather than du/dz, because the shear of unbroken waves is irrotational: with
+// nu_t = l^2 |du/dz| a 3-layer wave of kd 1.3 grew 0.7 % over 6 m and the hybrid test's SPH
+// wave past the zone 2.7 %; with the vorticity the wave changes by 0.06 %.
 // Advection: momentum-conservative (Stelling & Duinmeijer 2003, upwind, second order limited
 // by van Leer) everywhere,
 // so a bore moves with the jump speed of its momentum balance; vertical advection through the
@@ -74,7 +74,6 @@ struct WaveModelParams {
     double alpha = 0.0;     // onset: d zeta/dt > alpha sqrt(g h)
     double beta = 0.0;      // persistence next to a breaking column: d zeta/dt > beta sqrt(g h)
     bool vertical_mixing = false;  // turbulent shear stress between the layers (mixing length)
-    double mixing_memory = 0.0;    // [s] mixing where a wave broke within this time
 };
 
 class WaveModel {
@@ -114,7 +113,6 @@ public:
     std::vector<double> zeta, u, w, q;   // zeta[i], u[j*K+k], w[i*(K+1)+m], q[i*(K+1)+m]
     std::vector<double> depth;           // still-water depth d[i] (bed at z = -d)
     std::vector<uint8_t> breaking;       // columns breaking (hydrostatic) in the next step
-    std::vector<double> broken_at;       // time each column last broke (-inf: never)
     double time = 0.0;
 
 private:

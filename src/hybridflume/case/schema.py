@@ -557,11 +557,8 @@ class WaveModelSettings(_Strict):
     breaking_alpha: float = Field(0.6, gt=0, description="onset: d eta/dt > alpha sqrt(g h)")
     breaking_beta: float = Field(0.3, gt=0, description="persistence: d eta/dt > beta sqrt(g h)")
     vertical_mixing: bool = Field(
-        True, description="turbulent shear stress between the layers in the surf zone, "
-        "Prandtl's mixing length (limits the undertow; SWASH: VISCOSITY VERTICAL)")
-    mixing_memory: float | None = Field(
-        None, gt=0, description="how long a column mixes after a wave broke in it [s]; "
-        "default 3 periods of the incident waves (T or Tp), without them the whole run")
+        True, description="turbulent stress between the layers, Prandtl's mixing length on the "
+        "vorticity (limits the surf zone's undertow; SWASH: VISCOSITY VERTICAL)")
     output_interval: float = Field(0.05, gt=0, description="time between gauge samples [s]")
     profile_interval: float | None = Field(
         None, gt=0, description="time between profiles of eta and u along the flume [s]")

@@ -47,8 +47,7 @@ class NonHydrostaticFlume:
                  breaking: bool = _default("breaking"),
                  alpha: float = _default("breaking_alpha"),
                  beta: float = _default("breaking_beta"),
-                 vertical_mixing: bool = _default("vertical_mixing"),
-                 mixing_memory: float = np.inf):
+                 vertical_mixing: bool = _default("vertical_mixing")):
         depth = np.asarray(depth, dtype=float)
         if depth[0] <= 0:
             raise ValueError("depth: the generating boundary (first cell) must be under water")
@@ -56,7 +55,7 @@ class NonHydrostaticFlume:
         p.nx, p.layers, p.dx, p.g = len(depth), layers, dx, g
         p.manning, p.nonhydrostatic, p.min_depth = manning, nonhydrostatic, min_depth
         p.breaking, p.alpha, p.beta = breaking, alpha, beta
-        p.vertical_mixing, p.mixing_memory = vertical_mixing, mixing_memory
+        p.vertical_mixing = vertical_mixing
         self.model = _core.WaveModel(p, depth)
         self.depth, self.dx, self.layers, self.g = depth, dx, layers, g
         self.incident = incident

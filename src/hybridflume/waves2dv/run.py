@@ -52,8 +52,7 @@ class WaveModelRun(SolverRun):
                                          s.manning, s.cflnumber, s.nonhydrostatic,
                                          self.setup.g, breaking=s.breaking,
                                          alpha=s.breaking_alpha, beta=s.breaking_beta,
-                                         vertical_mixing=s.vertical_mixing,
-                                         mixing_memory=self._mixing_memory(s))
+                                         vertical_mixing=s.vertical_mixing)
         self.open_directory(resume, overwrite, self.setup)
         self.x0 = case.domain.x_min
         self.gauges = [g for g in case.gauges if g.kind in ("elevation", "velocity")]
@@ -89,8 +88,6 @@ class WaveModelRun(SolverRun):
             m = self.flume.model
             m.zeta, m.u, m.w = state["zeta"], state["u"], state["w"]
             m.breaking = state["breaking"]
-            if "broken_at" in state:  # checkpoints written before the vertical mixing
-                m.broken_at = state["broken_at"]
             m.time = float(state["time"])
             self.flume.steps = self.steps = int(state["steps"])
             self.counts = [int(c) for c in state["counts"]] + [0] * (3 - len(state["counts"]))
@@ -118,16 +115,6 @@ class WaveModelRun(SolverRun):
                                             reference_time)
         self.log.info("wave model: %d cells of %g m, %d layers, dt <= %.4g s, depth %.3g..%.3g m",
                       len(x), s.dx, s.layers, self.flume.dt_max, depth.min(), depth.max())
-
-    @staticmethod
-    def _mixing_memory(s) -> float:
-        """A column mixes for three wave periods after a wave broke in it: the undertow lives
-        between the bores, the shear of unbroken waves is no turbulence."""
-        if s.mixing_memory is not None:
-            return s.mixing_memory
-        if s.incident is None:
-            return np.inf
-        return 3.0 * (s.incident.period if s.incident.type == "regular" else s.incident.tp)
 
     def _sample(self) -> None:
         xs = np.array([g.x - self.x0 for g in self.gauges])
@@ -157,8 +144,7 @@ class WaveModelRun(SolverRun):
             writer.flush()  # the files hold every record the checkpoint counts
         m = self.flume.model
         save_checkpoint(self.run_dir, {"zeta": m.zeta, "u": m.u, "w": m.w,
-                                       "breaking": m.breaking, "broken_at": m.broken_at,
-                                       "time": m.time,
+                                       "breaking": m.breaking, "time": m.time,
                                        "steps": self.steps, "counts": np.array(self.counts),
                                        "wall_seconds": self.wall_before + wall})
 
