@@ -3,7 +3,8 @@
 Seed appendix D Wave #1 in the set-up of the SWASH 7.01 reference run
 (../shared/validation/swash_output/swash701_regular_2layers): flat bed d = 0.66 m, 35 m at
 dx = 0.025 m (1400 cells), H = 0.15 m, T = 2.0 s, weakly reflective generation, sponge 13.57 m;
-K = 2 and 3 layers. Also reports the wave height at x = 6.0, 6.5, 7.1 m over 20-40 s against
+K = 2 and 3 layers, with the layers' vertical mixing (the default) and without it, alternating.
+Also reports the wave height at x = 6.0, 6.5, 7.1 m over 20-40 s against
 the SWASH run where its files are present (over the second half of the run).
 
     python benchmarks/wave_model_throughput.py [--tmax 40]
@@ -41,10 +42,10 @@ def main() -> None:
         swash = read_swash_output(SWASH / "INPUT", SWASH / "watl.tbl")
         ref = heights(swash.sel(point=[2, 3, 4]), *window)
         print(f"SWASH 7.01, 2 layers: H at x = {GAUGES}: {np.round(ref, 4)} m")
-    for layers in (2, 3):
+    for layers, mixing in [(k, m) for k in (2, 3) for m in (True, False)]:
         flume = NonHydrostaticFlume(np.full(1400, 0.66), 0.025, layers,
                                     stokes_kinematics(0.15, 2.0, 0.66, ramp_time=4.0),
-                                    sponge_width=13.57)
+                                    sponge_width=13.57, vertical_mixing=mixing)
         t0 = time.perf_counter()
         ds = flume.run(args.tmax, GAUGES, 0.05)
         wall = time.perf_counter() - t0
@@ -52,7 +53,8 @@ def main() -> None:
         rate = 1400 * layers * steps / wall
         h = heights(ds, *window)
         vs = f", vs SWASH {np.round(100 * (h / ref - 1), 1)} %" if ref is not None else ""
-        print(f"K = {layers}: {steps} steps (dt <= {flume.dt_max:.4f} s) in {wall:.1f} s: "
+        print(f"K = {layers}, mixing {'on ' if mixing else 'off'}: {steps} steps "
+              f"(dt <= {flume.dt_max:.4f} s) in {wall:.1f} s: "
               f"{rate:.3g} cell-layer-steps/s; H = {np.round(h, 4)} m{vs}")
 
 

@@ -40,6 +40,13 @@ WaveModel::WaveModel(const WaveModelParams& p, std::vector<double> d) : depth(st
     ustar_.assign(u.size(), 0.0);
     slope_u_.assign(w.size(), 0.0);
     A_.resize((size_t)n, K);
+    // (l / dz)^2 at the interfaces m = 0..K, l = kappa z sqrt(1 - z/h), z = m h / K.
+    constexpr double kappa = 0.41;
+    mixing_length2_.assign(K + 1, 0.0);
+    for (int m = 1; m < K; ++m) {
+        const double s = double(m) / K, l = kappa * m * std::sqrt(1.0 - s);
+        mixing_length2_[m] = l * l;
+    }
 }
 
 void WaveModel::step(double dt, const std::vector<double>& u_west,
@@ -295,22 +302,20 @@ void WaveModel::predictor(double dt) {
 // velocities, omega = du/dz - dw/dx the vorticity at the face's interface: the layers' sum,
 // so the depth-mean velocity, is unchanged.
 void WaveModel::mix_vertically(int j, double dt) {
-    constexpr double kappa = 0.41;
     constexpr int max_layers = 16;
     const int K = p_.layers;
     const double h = hface_[j];
-    if (h <= p_.min_depth) return;
+    if (K < 2 || h <= p_.min_depth) return;
     double* uk = &ustar_[(size_t)j * K];
-    const double dz = h / K;
-    double a[max_layers + 1] = {}, c[max_layers] = {}, d[max_layers] = {};  // a_0 = a_K = 0
+    const double* w_a = &w[(size_t)(j - 1) * (K + 1)];
+    const double* w_b = &w[(size_t)j * (K + 1)];
+    const double inv_dz = K / h, inv_dx = 1.0 / p_.dx;
+    // a_m = dt nu_m / dz^2 = dt (l_m / dz)^2 |omega_m|, l_m / dz independent of h.
+    double a[max_layers + 1], c[max_layers], d[max_layers];
+    a[0] = a[K] = 0.0;
     for (int m = 1; m < K; ++m) {
-        const double s = double(m) / K;
-        const double l = kappa * h * s * std::sqrt(1.0 - s);
-        const double* w_a = &w[(size_t)(j - 1) * (K + 1)];
-        const double* w_b = &w[(size_t)j * (K + 1)];
-        const double dwdx = (w_b[m] - w_a[m]) / p_.dx;
-        const double vorticity = (uk[m] - uk[m - 1]) / dz - dwdx;
-        a[m] = dt * l * l * std::fabs(vorticity) / (dz * dz);
+        const double vorticity = (uk[m] - uk[m - 1]) * inv_dz - (w_b[m] - w_a[m]) * inv_dx;
+        a[m] = dt * mixing_length2_[m] * std::fabs(vorticity);
     }
     // Row k: -a_k u_{k-1} + (1 + a_k + a_{k+1}) u_k - a_{k+1} u_{k+1} = u*_k.
     double prev_c = 0.0, prev_d = 0.0;

@@ -141,7 +141,7 @@ private:
     double inc_ramp_ = 0.0, inc_c_ = 0.0;
     std::vector<char> wet_, open_, nh_face_;  // wet cells, open faces, faces with q gradient
     std::vector<char> hydro_;                 // columns with q = 0: dry or breaking
-    std::vector<double> zeta_old_, w_face_;
+    std::vector<double> zeta_old_, w_face_, mixing_length2_;
     std::vector<double> r0_, ubuf_, wbuf_, rhs_, keller_;
     BlockTridiagonal A_;
 };
