@@ -50,7 +50,7 @@ def test_non_breaking_run_up_within_10_percent_of_the_lab():
 
 def test_breaking_run_up_within_15_percent_of_the_lab_and_the_backwash_completes():
     # H/d = 0.3 breaks on the slope (hydrostatic front approximation); lab R/d 0.530 (mean of
-    # the 9 runs within 0.03). Measured with 3 layers: R/d 0.528 (-0.4 %), and the run goes on
+    # the 9 runs within 0.03). Measured with 3 layers: R/d 0.532 (+0.4 %), and the run goes on
     # through the backwash to t* = 80. Before the layers mixed it was 0.486: the middle layer
     # of the run-up sheet stood still under the two others. Without vertical advection it was
     # 0.462 (-13 %) and became unstable in the backwash at t* = 61-66; with a non-hydrostatic
