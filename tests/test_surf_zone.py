@@ -6,6 +6,7 @@ import xarray as xr
 
 from hybridflume.analysis.spectral import spectral_parameters, variance_spectrum
 from hybridflume.case.schema import validate_case
+from hybridflume.case.setup import resolve_setup
 from hybridflume.runs import run_to_end
 from hybridflume.waves.dispersion import group_velocity_ratio, wavenumber
 from hybridflume.waves.surf_zone import battjes_janssen, battjes_stive_gamma
@@ -79,17 +80,14 @@ def test_an_irregular_sea_on_a_1_30_beach_sets_the_level_up_as_battjes_janssen(t
         "gauges": [{"name": f"g{i}", "kind": "elevation", "x": x}
                    for i, x in enumerate(gauges)]})
     run_to_end(case, tmp_path, threads=1)
-
-    def still(x):
-        return np.where(np.asarray(x) < toe, depth, depth - (np.asarray(x) - toe) / slope)
-
     with xr.open_dataset(tmp_path / "gauges.nc", decode_times=False) as ds:
         keep = ds["time"].values >= 30.0
         records = [ds[f"g{i}_eta"].values[keep] for i in range(len(gauges))]
     heights = [spectral_parameters(variance_spectrum(eta, 20.0, "welch", nperseg=1024),
                                    fmin=0.25, fmax=2.0).hm0 for eta in records]
     hrms0 = heights[0] / np.sqrt(2)
-    bj = battjes_janssen(gauges[0], hrms0, 1 / tp, still, battjes_stive_gamma(hrms0, tp))
+    bj = battjes_janssen(gauges[0], hrms0, 1 / tp, resolve_setup(case).depth,
+                         battjes_stive_gamma(hrms0, tp))
     bj_hm0 = np.sqrt(2) * np.interp(gauges, bj.x, bj.hrms)
     bj_setup = np.interp(gauges, bj.x, bj.setup)
     np.testing.assert_allclose(heights[1:3], bj_hm0[1:3], rtol=0.04)

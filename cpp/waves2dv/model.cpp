@@ -15,6 +15,11 @@ namespace hf {
 // stays between its two neighbours). The first-order upwind value alone (Stelling & Duinmeijer
 // 2003) diffuses by |u| dx / 2, which grows with the wave: regular H 0.15 m, T 2 s on d 0.66 m
 // lost 1.6 % of its first harmonic over 18 m (dx 0.025 m), H 0.01 m 0.1 %.
+// Columns shallower than this many dx are hydrostatic and their layers unmixed (model.hpp).
+constexpr double thin_column = 0.4;
+// The most layers the vertical mixing's per-face scratch arrays hold.
+constexpr int max_mixing_layers = 16;
+
 static inline double limited_upwind(double up, double behind, double ahead) {
     const double back = up - behind, forward = ahead - up;
     return back * forward > 0.0 ? up + back * forward / (back + forward) : up;
@@ -23,6 +28,8 @@ static inline double limited_upwind(double up, double behind, double ahead) {
 WaveModel::WaveModel(const WaveModelParams& p, std::vector<double> d) : depth(std::move(d)), p_(p) {
     if ((int)depth.size() != p.nx) throw std::invalid_argument("depth must have nx values");
     if (p.layers < 1) throw std::invalid_argument("layers must be at least 1");
+    if (p.vertical_mixing && p.layers > max_mixing_layers)
+        throw std::invalid_argument("vertical mixing takes at most 16 layers");
     const int K = p.layers, n = p.nx;
     // Still water, or the bed itself where it stands above the still water level (dry land).
     zeta.assign(n, 0.0);
@@ -70,7 +77,7 @@ void WaveModel::step(double dt, const std::vector<double>& u_west,
         // Columns much flatter than a cell (h < 0.4 dx) are hydrostatic: there kh is small
         // anyway, and their stiff Keller box drove 2 dx oscillations in the thin backwash of
         // a breaking run-up (Synolakis H/d = 0.3 blew up at t* = 58-63 without this).
-        hydro_[i] = !wet_[i] || breaking[i] || h_[i] < 0.4 * p_.dx;
+        hydro_[i] = !wet_[i] || breaking[i] || h_[i] < thin_column * p_.dx;
     }
     for (int j = 0; j <= n; ++j) {
         const int a = std::max(j - 1, 0), b = std::min(j, n - 1);
@@ -226,7 +233,7 @@ void WaveModel::predictor(double dt) {
     const double dx = p_.dx, g = p_.g;
     ustar_ = u;
     // Not in thin water, whose sheet the bed's friction shapes.
-    const auto deep = [&](int i) { return wet_[i] && h_[i] >= 0.4 * dx; };
+    const auto deep = [&](int i) { return wet_[i] && h_[i] >= thin_column * dx; };
     // Velocity through the layer interfaces relative to them, from the layer continuity
     // dh_k/dt + d(h_k u_k)/dx + omega_{k+1} - omega_k = 0 with equidistant layers
     // (dh_k/dt = dh/dt / K) and omega = 0 at the bed and the surface (Zijlema & Stelling 2005).
@@ -278,7 +285,7 @@ void WaveModel::predictor(double dt) {
             const double cf = g * p_.manning * p_.manning / std::cbrt(hf);
             ustar_[f] /= 1.0 + dt * cf * std::fabs(ustar_[f]) * K / hf;
         }
-        if (p_.vertical_mixing && K > 1 && deep(j - 1) && deep(j)) mix_vertically(j, dt);
+        if (p_.vertical_mixing && deep(j - 1) && deep(j)) mix_vertically(j, dt);
     }
     // Slope terms u_m dz_m/dx of omega at every interface, from the predictor velocities.
     for (int i = 0; i < n; ++i) {
@@ -302,16 +309,15 @@ void WaveModel::predictor(double dt) {
 // velocities, omega = du/dz - dw/dx the vorticity at the face's interface: the layers' sum,
 // so the depth-mean velocity, is unchanged.
 void WaveModel::mix_vertically(int j, double dt) {
-    constexpr int max_layers = 16;
     const int K = p_.layers;
-    const double h = hface_[j];
-    if (K < 2 || h <= p_.min_depth) return;
+    if (K < 2) return;
+    const double h = hface_[j];  // an open face's: above min_depth
     double* uk = &ustar_[(size_t)j * K];
     const double* w_a = &w[(size_t)(j - 1) * (K + 1)];
     const double* w_b = &w[(size_t)j * (K + 1)];
     const double inv_dz = K / h, inv_dx = 1.0 / p_.dx;
     // a_m = dt nu_m / dz^2 = dt (l_m / dz)^2 |omega_m|, l_m / dz independent of h.
-    double a[max_layers + 1], c[max_layers], d[max_layers];
+    double a[max_mixing_layers + 1], c[max_mixing_layers], d[max_mixing_layers];
     a[0] = a[K] = 0.0;
     for (int m = 1; m < K; ++m) {
         const double vorticity = (uk[m] - uk[m - 1]) * inv_dz - (w_b[m] - w_a[m]) * inv_dx;

@@ -26,6 +26,7 @@ import xarray as xr
 
 from hybridflume.analysis.spectral import spectral_parameters, variance_spectrum
 from hybridflume.case.schema import validate_case
+from hybridflume.case.setup import resolve_setup
 from hybridflume.runs import run_to_end
 from hybridflume.waves.surf_zone import battjes_janssen, battjes_stive_gamma
 
@@ -54,10 +55,6 @@ def case(hydrostatic: bool = False, cfl: float = 0.5) -> dict:
     }
 
 
-def still_depth(x):
-    return np.where(x < TOE, DEPTH, DEPTH - (x - TOE) / SLOPE)
-
-
 def run(run_dir: Path, variant: str = "nonhydrostatic", cfl: str = "0.5") -> None:
     start = time.time()
     run_to_end(validate_case(case(variant == "hydrostatic", float(cfl))), run_dir, threads=1)
@@ -65,6 +62,7 @@ def run(run_dir: Path, variant: str = "nonhydrostatic", cfl: str = "0.5") -> Non
 
 
 def analyse(run_dir: Path) -> None:
+    still_depth = resolve_setup(validate_case(case())).depth
     with xr.open_dataset(run_dir / "gauges.nc", decode_times=False) as ds:
         t = ds["time"].values
         keep = t >= SPIN_UP
@@ -75,11 +73,11 @@ def analyse(run_dir: Path) -> None:
           f"fs {fs:.1f} Hz")
     rows = []
     for x, eta in series.items():
-        wet = eta + still_depth(np.array(x)) > 1e-3
+        wet = eta + still_depth(x) > 1e-3
         spectrum = variance_spectrum(eta[wet], fs, "welch", nperseg=4096)
         short = spectral_parameters(spectrum, fmin=fp / 2, fmax=4 * fp)
         long = 4 * np.sqrt(float(spectrum.where(spectrum.f < fp / 2, 0).integrate("f")))
-        rows.append((x, float(still_depth(np.array(x))), short.hm0, short.tm_10, long,
+        rows.append((x, float(still_depth(x)), short.hm0, short.tm_10, long,
                      float(eta.mean())))
     toe = next(r for r in rows if r[0] >= TOE)
     gamma = battjes_stive_gamma(toe[2] / np.sqrt(2), TP)
